@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.20)
+project(uavroute VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(UAVROUTE_WERROR "Treat compiler warnings as errors" OFF)
+option(UAVROUTE_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(UAVROUTE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Every dependency comes from a Debian package through its CMake config.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(lemon REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+
+# LEMON's Debian config sets variables only; wrap them in an imported target.
+if(NOT TARGET lemon::lemon)
+  add_library(lemon::lemon UNKNOWN IMPORTED)
+  set_target_properties(lemon::lemon PROPERTIES
+    IMPORTED_LOCATION "${LEMON_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${LEMON_INCLUDE_DIRS}")
+endif()
+
+# Project-wide warning policy, applied target by target.
+add_library(uavroute_warnings INTERFACE)
+target_compile_options(uavroute_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(UAVROUTE_WERROR)
+  target_compile_options(uavroute_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(incremental)
+add_subdirectory(server)
+add_subdirectory(clients)
+
+if(UAVROUTE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(UAVROUTE_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  enable_testing()
+  include(Catch)
+  add_subdirectory(tests)
+endif()

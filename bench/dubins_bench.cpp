@@ -1,0 +1,68 @@
+// Shortest Dubins path: the six-word baseline against the bounded search,
+// on the same pre-drawn pose pairs in the same run.
+//   build/bin/dubins_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/dubins.hpp"
+
+namespace {
+
+using uavroute::Pose;
+
+struct Pair {
+  Pose a, b;
+  double r;
+};
+
+// max_sep: separations uniform in [0, max_sep · r].
+std::vector<Pair> draw(double max_sep) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Pair> v(4096);
+  for (auto& p : v) {
+    p.r = 0.1 * std::pow(1000.0, u(rng));
+    const double d = max_sep * p.r * u(rng);
+    const double dir = uavroute::kTwoPi * u(rng);
+    p.a = {100 * u(rng), 100 * u(rng), uavroute::kTwoPi * u(rng)};
+    p.b = {p.a.x + d * std::cos(dir), p.a.y + d * std::sin(dir), uavroute::kTwoPi * u(rng)};
+  }
+  return v;
+}
+
+template <typename F>
+void run(benchmark::State& state, F f) {
+  const auto pairs = draw(static_cast<double>(state.range(0)));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Pair& p = pairs[i++ & 4095];
+    benchmark::DoNotOptimize(f(p.a, p.b, p.r));
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+
+void BM_six_words(benchmark::State& s) {
+  run(s, [](const Pose& a, const Pose& b, double r) {
+    return uavroute::dubins_shortest_all_words(a, b, r).length();
+  });
+}
+void BM_bounded_search(benchmark::State& s) {
+  run(s, [](const Pose& a, const Pose& b, double r) {
+    return uavroute::dubins_shortest(a, b, r).length();
+  });
+}
+void BM_bounded_length_only(benchmark::State& s) {
+  run(s, [](const Pose& a, const Pose& b, double r) { return uavroute::dubins_distance(a, b, r); });
+}
+
+}  // namespace
+
+// Argument: the largest separation in turning radii (4: close, 50: mission-like).
+BENCHMARK(BM_six_words)->Arg(4)->Arg(50);
+BENCHMARK(BM_bounded_search)->Arg(4)->Arg(50);
+BENCHMARK(BM_bounded_length_only)->Arg(4)->Arg(50);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,14 @@
+// The uavroute CLI's commands. Each takes the arguments after its name and
+// returns the process exit status: 0 success, 1 some input failed, 2 usage.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+namespace uavroute::cli {
+
+using Args = std::span<const std::string_view>;
+
+int dubins_command(Args args);
+
+}  // namespace uavroute::cli

@@ -1,0 +1,14 @@
+# uavroute_core: values and pure algorithms. No I/O, no JSON, no sockets.
+add_library(uavroute_core STATIC
+  error.cpp
+  geometry.cpp
+  dubins.cpp
+)
+target_include_directories(uavroute_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavroute_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE uavroute_warnings)
+target_compile_features(uavroute_core PUBLIC cxx_std_20)
+# Math functions never set errno here (inputs are checked first), so sqrt and
+# friends can compile to single instructions on the hot paths.
+target_compile_options(uavroute_core PRIVATE -fno-math-errno)

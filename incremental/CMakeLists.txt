@@ -1,0 +1,1 @@
+# The mission state that absorbs changes (filled in by the incremental engine).

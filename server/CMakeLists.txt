@@ -1,0 +1,1 @@
+# uavrouted (filled in by the server).

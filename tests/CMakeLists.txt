@@ -1,0 +1,25 @@
+# Test oracles: independent, slow, plain implementations used only here.
+add_library(uavroute_oracles STATIC
+  oracle/dubins_geometric.cpp
+)
+target_include_directories(uavroute_oracles PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavroute_oracles PUBLIC uavroute_core PRIVATE uavroute_warnings)
+
+add_executable(uavroute_tests
+  test_main.cpp
+  core/dubins_test.cpp
+)
+target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_oracles Catch2::Catch2
+  uavroute_warnings)
+target_compile_definitions(uavroute_tests PRIVATE
+  UAVROUTE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+catch_discover_tests(uavroute_tests)
+
+# Regenerates tests/data/dubins_reference.tsv from the geometric oracle.
+add_executable(make_dubins_reference tools/make_dubins_reference.cpp)
+target_link_libraries(make_dubins_reference PRIVATE uavroute_oracles uavroute_warnings)
+
+# The CLI's own behaviour, run as a user runs it.
+add_test(NAME cli.dubins COMMAND ${CMAKE_COMMAND}
+  -DCLI=$<TARGET_FILE:uavroute> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dubins_cli_test.cmake)

@@ -1,0 +1,238 @@
+// Dubins paths against hand-checked cases, the six-word baseline, the
+// geometric oracle and the reference table it generated.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "core/dubins.hpp"
+#include "core/error.hpp"
+#include "core/geometry.hpp"
+#include "tests/oracle/dubins_geometric.hpp"
+
+using namespace uavroute;
+
+namespace {
+
+Errc code_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.code();
+  }
+  FAIL("no uavroute::Error was thrown");
+  return Errc::invalid_argument;
+}
+
+double pose_gap(const Pose& a, const Pose& b) {
+  return std::max(std::hypot(a.x - b.x, a.y - b.y), std::fabs(wrap_pi(a.heading - b.heading)));
+}
+
+// Random pose pairs as the issue asks: radii 0.1 .. 100 (log-uniform),
+// separations 0 .. 50 r, headings uniform.
+struct Case {
+  Pose a, b;
+  double r;
+};
+Case random_case(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Case c{};
+  c.r = 0.1 * std::pow(1000.0, u(rng));
+  const double dist = 50.0 * c.r * u(rng) * u(rng);  // many close pairs, some far
+  const double dir = kTwoPi * u(rng);
+  c.a = {100.0 * (u(rng) - 0.5), 100.0 * (u(rng) - 0.5), kTwoPi * u(rng) - kPi};
+  c.b = {c.a.x + dist * std::cos(dir), c.a.y + dist * std::sin(dir), kTwoPi * u(rng) - kPi};
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("dubins: every named error", "[dubins][errors]") {
+  const Pose a{0, 0, 0};
+  const Pose b{10, 0, 0};
+  for (double r : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    CHECK(code_of([&] { dubins_shortest(a, b, r); }) == Errc::bad_radius);
+    CHECK(code_of([&] { dubins_shortest_all_words(a, b, r); }) == Errc::bad_radius);
+    CHECK(code_of([&] { dubins_to_point(a, {3, 4}, r); }) == Errc::bad_radius);
+  }
+  const double nan = std::nan("");
+  CHECK(code_of([&] { dubins_shortest({nan, 0, 0}, b, 1); }) == Errc::non_finite);
+  CHECK(code_of([&] { dubins_shortest(a, {0, std::numeric_limits<double>::infinity(), 0}, 1); }) == Errc::non_finite);
+  CHECK(code_of([&] { dubins_shortest(a, {0, 0, nan}, 1); }) == Errc::non_finite);
+  CHECK(code_of([&] { dubins_distance(a, {0, 0, nan}, 1); }) == Errc::non_finite);
+  CHECK(code_of([&] { dubins_to_point(a, {nan, 1}, 1); }) == Errc::non_finite);
+
+  const DubinsPath p = dubins_shortest(a, b, 1);
+  CHECK(code_of([&] { p.pose_at(-1e-9); }) == Errc::out_of_range);
+  CHECK(code_of([&] { p.pose_at(p.length() + 1e-6); }) == Errc::out_of_range);
+  CHECK(code_of([&] { p.pose_at(nan); }) == Errc::out_of_range);
+  CHECK(code_of([&] { p.sample(0.0); }) == Errc::invalid_argument);
+  CHECK(code_of([&] { p.sample(-2.0); }) == Errc::invalid_argument);
+
+  // CCC words need the end circles within 4r; 10 r apart there is none.
+  CHECK_FALSE(dubins_word_path_if(a, b, 1, DubinsWord::RLR).has_value());
+  CHECK(code_of([&] { dubins_word_path(a, b, 1, DubinsWord::LRL); }) == Errc::no_path);
+  // LSR needs the start's left and the goal's right circle 2r apart:
+  // here both are the same circle.
+  CHECK(code_of([&] { dubins_word_path(a, {0, 2, 0}, 1, DubinsWord::LSR); }) == Errc::no_path);
+  CHECK(code_of([&] { dubins_word_path(a, b, 1, DubinsWord::LS); }) == Errc::invalid_argument);
+}
+
+TEST_CASE("dubins: hand-checked cases of each word", "[dubins]") {
+  const Pose o{0, 0, 0};
+  // Straight ahead: no turning at all.
+  CHECK(dubins_shortest(o, {10, 0, 0}, 1).length() == Approx(10.0).epsilon(1e-12));
+  CHECK(dubins_shortest(o, o, 3).length() == Approx(0.0).margin(1e-12));
+
+  // Quarter left to (1, 1) north, 3 straight, quarter left to (0, 5) west:
+  // LSL, π + 3.
+  auto lsl = dubins_shortest(o, {0, 5, kPi}, 1);
+  CHECK(lsl.word() == DubinsWord::LSL);
+  CHECK(lsl.length() == Approx(kPi + 3).epsilon(1e-12));
+  CHECK(lsl.segment_length(0) == Approx(kPi / 2).epsilon(1e-12));
+  CHECK(lsl.segment_length(1) == Approx(3).epsilon(1e-12));
+  // Its mirror image is RSR.
+  auto rsr = dubins_shortest(o, {0, -5, kPi}, 1);
+  CHECK(rsr.word() == DubinsWord::RSR);
+  CHECK(rsr.length() == Approx(kPi + 3).epsilon(1e-12));
+
+  // Quarter left to (1, 1) north, 5 straight, quarter right to (2, 7) east.
+  auto lsr = dubins_shortest(o, {2, 7, 0}, 1);
+  CHECK(lsr.word() == DubinsWord::LSR);
+  CHECK(lsr.length() == Approx(kPi + 5).epsilon(1e-12));
+  auto rsl = dubins_shortest(o, {2, -7, 0}, 1);
+  CHECK(rsl.word() == DubinsWord::RSL);
+  CHECK(rsl.length() == Approx(kPi + 5).epsilon(1e-12));
+
+  // Radius 2 scales every length: the LSR case at r = 2 is (4, 14, 0).
+  CHECK(dubins_shortest(o, {4, 14, 0}, 2).length() == Approx(2 * (kPi + 5)).epsilon(1e-12));
+
+  // LRL built by hand (r = 1): left π/2 to (1, 1) north, right 3π/2 around
+  // (2, 1) to (2, 0) heading west, left π/2 around (2, -1) to (1, -1) south.
+  const Pose lrl_goal{1, -1, 3 * kPi / 2};
+  auto lrl = dubins_word_path(o, lrl_goal, 1, DubinsWord::LRL);
+  CHECK(lrl.length() == Approx(5 * kPi / 2).epsilon(1e-12));
+  CHECK(lrl.segment_length(1) == Approx(3 * kPi / 2).epsilon(1e-12));
+  CHECK(pose_gap(lrl.end(), lrl_goal) < 1e-12);
+  // ... but the shortest there is a single right quarter turn (RSR, p = 0).
+  CHECK(dubins_shortest(o, lrl_goal, 1).length() == Approx(kPi / 2).epsilon(1e-12));
+  // The mirror image for RLR.
+  const Pose rlr_goal{1, 1, kPi / 2};
+  auto rlr = dubins_word_path(o, rlr_goal, 1, DubinsWord::RLR);
+  CHECK(rlr.length() == Approx(5 * kPi / 2).epsilon(1e-12));
+  CHECK(pose_gap(rlr.end(), rlr_goal) < 1e-12);
+
+  // A goal close behind and reversed: the circles overlap, CCC is shortest.
+  // Heading north at the origin, goal 0.5 to the right heading south.
+  auto ccc = dubins_shortest({0, 0, kPi / 2}, {0.5, 0, -kPi / 2}, 1);
+  CHECK((ccc.word() == DubinsWord::LRL || ccc.word() == DubinsWord::RLR));
+  CHECK(ccc.segment_length(1) > kPi);
+  CHECK(ccc.length() ==
+        Approx(oracle::geometric_dubins({0, 0, kPi / 2}, {0.5, 0, -kPi / 2}, 1).length)
+            .epsilon(1e-12));
+}
+
+TEST_CASE("dubins: pose_at walks the segments", "[dubins]") {
+  auto p = dubins_shortest({0, 0, 0}, {-3, 2, kPi}, 1);  // L(π) S(3)
+  CHECK(pose_gap(p.pose_at(kPi / 2), {1, 1, kPi / 2}) < 1e-12);
+  CHECK(pose_gap(p.pose_at(kPi), {0, 2, kPi}) < 1e-12);
+  CHECK(pose_gap(p.pose_at(kPi + 1.5), {-1.5, 2, kPi}) < 1e-12);
+  const auto samples = p.sample(0.25);
+  REQUIRE(samples.size() == static_cast<std::size_t>(std::ceil(p.length() / 0.25)) + 1);
+  CHECK(pose_gap(samples.back(), {-3, 2, kPi}) < 1e-12);
+  int visited = 0;
+  p.sample(0.1, [&](const Pose&, Length) { return ++visited < 5; });
+  CHECK(visited == 5);  // the callback stopped the walk
+}
+
+TEST_CASE("dubins: 12,000 random pairs against the baseline and the theorem", "[dubins]") {
+  std::mt19937_64 rng(7);
+  const double kappa = 2.658;
+  for (int i = 0; i < 12000; ++i) {
+    const Case c = random_case(rng);
+    const double euclid = distance(c.a.point(), c.b.point());
+    const double scale = euclid + c.r;
+    const DubinsPath fast = dubins_shortest(c.a, c.b, c.r);
+    const DubinsPath all = dubins_shortest_all_words(c.a, c.b, c.r);
+    INFO("case " << i << " r=" << c.r << " word " << word_name(fast.word()));
+    REQUIRE(std::fabs(fast.length() - all.length()) <= 1e-9 * scale);
+    REQUIRE(dubins_distance(c.a, c.b, c.r) == fast.length());
+    // The path really ends at the goal pose.
+    const auto samples = fast.sample(std::max(fast.length() / 16.0, 1e-9));
+    REQUIRE(pose_gap(samples.back(), c.b) <= 1e-6 * std::max(1.0, scale));
+    REQUIRE(fast.length() >= euclid - 1e-9 * scale);
+    REQUIRE(fast.length() <= euclid + kappa * kPi * c.r + 1e-9 * scale);
+    for (DubinsWord w : kPoseWords) {
+      if (auto p = dubins_word_path_if(c.a, c.b, c.r, w)) {
+        REQUIRE(fast.length() <= p->length() + 1e-9 * scale);
+        REQUIRE(pose_gap(p->end(), c.b) <= 1e-6 * std::max(1.0, scale));
+      }
+    }
+  }
+}
+
+TEST_CASE("dubins: agrees with the geometric oracle", "[dubins][oracle]") {
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 5000; ++i) {
+    const Case c = random_case(rng);
+    const double want = oracle::geometric_dubins(c.a, c.b, c.r).length;
+    INFO("case " << i);
+    REQUIRE(dubins_distance(c.a, c.b, c.r) == Approx(want).epsilon(1e-9).margin(1e-9));
+  }
+}
+
+TEST_CASE("dubins: the reference table", "[dubins][oracle]") {
+  std::ifstream in(std::string(UAVROUTE_TEST_DATA) + "/dubins_reference.tsv");
+  REQUIRE(in.good());
+  std::string line;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    Pose a, b;
+    double r, len;
+    std::string word;
+    ss >> a.x >> a.y >> a.heading >> b.x >> b.y >> b.heading >> r >> len >> word;
+    REQUIRE(ss);
+    INFO("row " << rows << ": " << line);
+    const DubinsPath p = dubins_shortest(a, b, r);
+    REQUIRE(p.length() == Approx(len).epsilon(1e-9).margin(1e-9));
+    ++rows;
+  }
+  CHECK(rows >= 1000);
+}
+
+TEST_CASE("dubins_to_point: free arrival heading", "[dubins]") {
+  // Straight ahead and on the circle.
+  CHECK(dubins_to_point({0, 0, 0}, {5, 0}, 1).length() == Approx(5).epsilon(1e-12));
+  CHECK(dubins_to_point({0, 0, 0}, {0, 0}, 1).length() == Approx(0).margin(1e-12));
+  auto on_circle = dubins_to_point({0, 0, 0}, {1, 1}, 1);  // a quarter left turn
+  CHECK(on_circle.length() == Approx(kPi / 2).epsilon(1e-12));
+  CHECK(on_circle.word() == DubinsWord::LS);
+  // Inside the left circle (centre (0, 1)): no CS path; CC with a second arc > π.
+  auto inside = dubins_to_point({0, 0, 0}, {0, 0.5}, 1);
+  CHECK(inside.word() == DubinsWord::RL);
+  CHECK(inside.segment_length(1) > kPi);
+  CHECK(distance(inside.end().point(), {0, 0.5}) < 1e-12);
+}
+
+TEST_CASE("dubins_to_point: never longer than any arrival heading", "[dubins]") {
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 400; ++i) {
+    const Case c = random_case(rng);
+    const Point target = c.b.point();
+    const DubinsPath free = dubins_to_point(c.a, target, c.r);
+    const double scale = distance(c.a.point(), target) + c.r;
+    INFO("case " << i << " word " << word_name(free.word()));
+    REQUIRE(distance(free.end().point(), target) <= 1e-9 * scale);
+    for (int k = 0; k < 720; ++k) {
+      const Pose goal{target.x, target.y, kTwoPi * k / 720.0};
+      REQUIRE(free.length() <= dubins_distance(c.a, goal, c.r) + 1e-9 * scale);
+    }
+    // With its own arrival heading the pose-to-pose optimum is the same path.
+    const Pose arrival{target.x, target.y, free.end().heading};
+    REQUIRE(dubins_distance(c.a, arrival, c.r) == Approx(free.length()).epsilon(1e-9).margin(1e-9));
+  }
+}
