@@ -1,4 +1,4 @@
-// Shortest Dubins path: the six-word baseline against the bounded search,
+// Shortest Dubins path: the six-word baseline against the fast method,
 // on the same pre-drawn pose pairs in the same run.
 //   build/bin/dubins_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
@@ -49,12 +49,12 @@ void BM_six_words(benchmark::State& s) {
     return uavroute::dubins_shortest_all_words(a, b, r).length();
   });
 }
-void BM_bounded_search(benchmark::State& s) {
+void BM_fast(benchmark::State& s) {
   run(s, [](const Pose& a, const Pose& b, double r) {
     return uavroute::dubins_shortest(a, b, r).length();
   });
 }
-void BM_bounded_length_only(benchmark::State& s) {
+void BM_fast_length_only(benchmark::State& s) {
   run(s, [](const Pose& a, const Pose& b, double r) { return uavroute::dubins_distance(a, b, r); });
 }
 
@@ -62,7 +62,7 @@ void BM_bounded_length_only(benchmark::State& s) {
 
 // Argument: the largest separation in turning radii (4: close, 50: mission-like).
 BENCHMARK(BM_six_words)->Arg(4)->Arg(50);
-BENCHMARK(BM_bounded_search)->Arg(4)->Arg(50);
-BENCHMARK(BM_bounded_length_only)->Arg(4)->Arg(50);
+BENCHMARK(BM_fast)->Arg(4)->Arg(50);
+BENCHMARK(BM_fast_length_only)->Arg(4)->Arg(50);
 
 BENCHMARK_MAIN();

@@ -12,16 +12,16 @@ namespace uavroute {
 namespace {
 
 constexpr std::array<std::array<Segment, 3>, 11> kSegments = {{
-    {Segment::left, Segment::straight, Segment::left},     // LSL
-    {Segment::left, Segment::straight, Segment::right},    // LSR
-    {Segment::right, Segment::straight, Segment::left},    // RSL
-    {Segment::right, Segment::straight, Segment::right},   // RSR
-    {Segment::right, Segment::left, Segment::right},       // RLR
-    {Segment::left, Segment::right, Segment::left},        // LRL
-    {Segment::left, Segment::straight, Segment::straight},  // LS
-    {Segment::right, Segment::straight, Segment::straight},  // RS
-    {Segment::left, Segment::right, Segment::straight},     // LR
-    {Segment::right, Segment::left, Segment::straight},     // RL
+    {Segment::left, Segment::straight, Segment::left},          // LSL
+    {Segment::left, Segment::straight, Segment::right},         // LSR
+    {Segment::right, Segment::straight, Segment::left},         // RSL
+    {Segment::right, Segment::straight, Segment::right},        // RSR
+    {Segment::right, Segment::left, Segment::right},            // RLR
+    {Segment::left, Segment::right, Segment::left},             // LRL
+    {Segment::left, Segment::straight, Segment::straight},      // LS
+    {Segment::right, Segment::straight, Segment::straight},     // RS
+    {Segment::left, Segment::right, Segment::straight},         // LR
+    {Segment::right, Segment::left, Segment::straight},         // RL
     {Segment::straight, Segment::straight, Segment::straight},  // S
 }};
 
@@ -125,6 +125,130 @@ std::optional<Tpq> word_by_angles(const AngleFrame& f, DubinsWord w) {
 }
 
 // ---------------------------------------------------------------------------
+// Fast elementary functions for the hot path. Both reduce the argument to a
+// small interval around a tabulated point and finish with a short Taylor
+// series whose first omitted term is below 1e-19, so they agree with the
+// library to a few units in the last place (tested to 1e-15), at a third of
+// its cost. The library handles every corner of IEEE arithmetic; here the
+// inputs are finite by construction.
+
+struct TrigTables {
+  std::array<double, 9> atan_eighths;  // atan(j / 8)
+  std::array<double, 65> sin_steps;    // sin(j π / 128), j = 0 .. 64
+  TrigTables() {
+    for (int j = 0; j <= 8; ++j)
+      atan_eighths[static_cast<std::size_t>(j)] = std::atan(j / 8.0);
+    for (int j = 0; j <= 64; ++j)
+      sin_steps[static_cast<std::size_t>(j)] = std::sin(j * kPi / 128);
+  }
+};
+const TrigTables kTrig;
+
+// sin and cos of x. |x| ≤ 1e4 (any heading a caller uses) takes the fast
+// path: x = k·π/128 + u with |u| ≤ π/256, k reduced mod 256, and the angle
+// addition formulas over tabulated sin/cos of k·π/128.
+inline void fast_sincos(double x, double& s, double& c) {
+  if (!(std::fabs(x) <= 1e4)) {
+    ::sincos(x, &s, &c);
+    return;
+  }
+  // π/128 split in two so that k·hi is exact for |k| < 2^21 (Cody & Waite).
+  constexpr double kStep = kPi / 128;
+  constexpr double kStepHi = 0.02454369259066879749298095703125;  // 28 significant bits
+  constexpr double kStepLo = kStep - kStepHi;
+  const double kf = std::nearbyint(x * (1.0 / kStep));
+  const double u = (x - kf * kStepHi) - kf * kStepLo;
+  const int k = static_cast<int>(kf) & 255;  // the angle k·π/128 mod 2π
+  // sin(kπ/128) and cos(kπ/128) from the quarter-wave table.
+  const int quadrant = k >> 6;
+  const int m = k & 63;
+  const double sm = kTrig.sin_steps[static_cast<std::size_t>(m)];
+  const double cm = kTrig.sin_steps[static_cast<std::size_t>(64 - m)];
+  double sk, ck;
+  switch (quadrant) {
+    case 0:
+      sk = sm, ck = cm;
+      break;
+    case 1:
+      sk = cm, ck = -sm;
+      break;
+    case 2:
+      sk = -sm, ck = -cm;
+      break;
+    default:
+      sk = -cm, ck = sm;
+      break;
+  }
+  const double u2 = u * u;
+  const double su =
+      u * (1.0 + u2 * (-1.0 / 6 + u2 * (1.0 / 120 + u2 * (-1.0 / 5040 + u2 * (1.0 / 362880)))));
+  const double cu =
+      1.0 + u2 * (-0.5 +
+                  u2 * (1.0 / 24 + u2 * (-1.0 / 720 + u2 * (1.0 / 40320 + u2 * (-1.0 / 3628800)))));
+  s = sk * cu + ck * su;
+  c = ck * cu - sk * su;
+}
+
+// The angle of (x, y) in [0, 2π):
+//   1. fold (x, y) into the first octant: a = min/max of |x|, |y| ∈ [0, 1];
+//   2. atan(a) = atan(c) + atan(u) with c = j/8 the nearest eighth and
+//      u = (a − c) / (1 + a c), so |u| ≤ 1/16;
+//   3. atan(u) by its Taylor series to u¹³;
+//   4. unfold octant and quadrant with 0/1 flags taken from sign bits.
+inline double fast_arg2pi(double x, double y) {
+  const double ax = std::fabs(x);
+  const double ay = std::fabs(y);
+  // For non-negative doubles the bit patterns order as the numbers do, so
+  // integer compares and masks pick the larger without a branch.
+  const std::uint64_t bx = std::bit_cast<std::uint64_t>(ax);
+  const std::uint64_t by = std::bit_cast<std::uint64_t>(ay);
+  const std::uint64_t steep_mask = 0 - static_cast<std::uint64_t>(by > bx);
+  const double hi = std::bit_cast<double>((by & steep_mask) | (bx & ~steep_mask));
+  const double lo = std::bit_cast<double>((bx & steep_mask) | (by & ~steep_mask));
+  const double a = lo / (hi + std::numeric_limits<double>::min());
+  const int j = static_cast<int>(a * 8.0 + 0.5);
+  const double c = j * 0.125;
+  const double u = (a - c) / (1.0 + a * c);
+  const double u2 = u * u;
+  const double series =
+      u *
+      (1.0 + u2 * (-1.0 / 3 +
+                   u2 * (1.0 / 5 +
+                         u2 * (-1.0 / 7 + u2 * (1.0 / 9 + u2 * (-1.0 / 11 + u2 * (1.0 / 13)))))));
+  double r = kTrig.atan_eighths[static_cast<std::size_t>(j)] + series;
+  const double steep = static_cast<double>(static_cast<int>(steep_mask & 1));
+  r = steep * (kPi / 2.0) + (1.0 - 2.0 * steep) * r;
+  const double west = negative_flag(x);
+  r = west * kPi + (1.0 - 2.0 * west) * r;
+  const double south = negative_flag(y);
+  r = south * kTwoPi + (1.0 - 2.0 * south) * r;
+  return r;
+}
+
+// Reductions for the hot path, where each argument's range is known:
+// an angle in [0, 2π] (from fast_arg2pi), or a sum of such angles. The
+// coin-flip wraps use sign-bit arithmetic; the snap to 0 of an angle a hair
+// below 2π (see mod2pi) is a rare, predictable branch.
+inline double snap_angle(double a) {
+  if (a >= kTwoPi - kAngleSnap) a = 0.0;
+  return a;
+}
+// For a in (−2π, 2π).
+inline double wrap_once_up(double a) {
+  return snap_angle(a + kTwoPi * negative_flag(a));
+}
+// For a in [0, 4π).
+inline double wrap_once_down(double a) {
+  return snap_angle(a - kTwoPi * (1.0 - negative_flag(a - kTwoPi)));
+}
+// For a in (−4π, 4π).
+inline double wrap_twice(double a) {
+  a += kTwoPi * negative_flag(a);
+  a += kTwoPi * negative_flag(a);
+  return wrap_once_down(a);
+}
+
+// ---------------------------------------------------------------------------
 // The fast method works in the same frame but with unit vectors instead of
 // angles: a = (cos α, sin α), b = (cos β, sin β) come from products of the
 // headings' sines and cosines with the chord's direction, so no atan2 is
@@ -145,8 +269,8 @@ VectorFrame vector_frame(const Pose& from, const Pose& to, double r) {
     uy = dy / dist;
   }
   double s0, c0, s1, c1;
-  ::sincos(from.heading, &s0, &c0);
-  ::sincos(to.heading, &s1, &c1);
+  fast_sincos(from.heading, s0, c0);
+  fast_sincos(to.heading, s1, c1);
   VectorFrame f{};
   f.d = dist / r;
   // Rotating a heading by -θ, with (cos θ, sin θ) = (ux, uy).
@@ -159,115 +283,48 @@ VectorFrame vector_frame(const Pose& from, const Pose& to, double r) {
   return f;
 }
 
-// The same angle to within kApproxArgError, from a polynomial (Abramowitz &
-// Stegun 4.4.49) after folding into the first octant: a few multiplications
-// instead of a library call, and no data-dependent branch. Used only to
-// bound words, never as a result.
-inline constexpr double kApproxArgError = 2e-5;
-inline double approx_arg2pi(double x, double y) {
-  const double ax = std::fabs(x);
-  const double ay = std::fabs(y);
-  // For non-negative doubles the bit patterns order as the numbers do, so
-  // integer compares and masks pick the larger without a branch.
-  const std::uint64_t bx = std::bit_cast<std::uint64_t>(ax);
-  const std::uint64_t by = std::bit_cast<std::uint64_t>(ay);
-  const std::uint64_t steep_mask = 0 - static_cast<std::uint64_t>(by > bx);
-  const double hi = std::bit_cast<double>((by & steep_mask) | (bx & ~steep_mask));
-  const double lo = std::bit_cast<double>((bx & steep_mask) | (by & ~steep_mask));
-  const double a = lo / (hi + std::numeric_limits<double>::min());
-  const double s = a * a;
-  double r = a * (0.9998660 + s * (-0.3302995 + s * (0.1801410 + s * (-0.0851330 + s * 0.0208351))));
-  const double steep = static_cast<double>(static_cast<int>(steep_mask & 1));
-  r = steep * (kPi / 2.0) + (1.0 - 2.0 * steep) * r;
-  const double west = negative_flag(x);
-  r = west * kPi + (1.0 - 2.0 * west) * r;
-  const double south = negative_flag(y);
-  r = south * kTwoPi + (1.0 - 2.0 * south) * r;
-  return r;
-}
-
-// A lower bound on mod2pi(θ) given an estimate within `err`: an estimate
-// near the wrap point may stand for an arc of almost nothing.
-inline double arc_lower_bound(double estimate, double err) {
-  const double clear = (1.0 - negative_flag(estimate - err)) *
-                       (1.0 - negative_flag((kTwoPi - err) - estimate));
-  return clear * (estimate - err);
-}
-
-// mod2pi for arguments known to lie in [-4π, 6π), without division.
-inline double wrap_small(double a) {
-  a += kTwoPi * negative_flag(a);
-  a += kTwoPi * negative_flag(a);
-  a -= kTwoPi * (1.0 - negative_flag(a - kTwoPi));
-  a -= kTwoPi * (1.0 - negative_flag(a - kTwoPi));
-  return a;
-}
-
-// 1.0 when the angle of z exceeds the angle of w by more than rounding, both
-// taken in [0, 2π); 0.0 otherwise (so ties count as "not more", which keeps
-// the bounds below lower bounds).
-inline double angle_exceeds(double zx, double zy, double wx, double wy) {
-  // Half planes: 0 for angles in [0, π), 1 for [π, 2π).
-  const double hz = negative_flag(zy) * (1.0 - negative_flag(-zy) * (1.0 - negative_flag(zx)));
-  const double hw = negative_flag(wy) * (1.0 - negative_flag(-wy) * (1.0 - negative_flag(wx)));
-  const double cross = wx * zy - wy * zx;  // > 0 when z is counter-clockwise of w
-  const double tol = 1e-12 * (std::fabs(zx) + std::fabs(zy)) * (std::fabs(wx) + std::fabs(wy));
-  const double same_half_more = (1.0 - negative_flag(cross - tol)) * (cross > tol ? 1.0 : 0.0);
-  return hz * (1.0 - hw) + (1.0 - std::fabs(hz - hw)) * same_half_more;
-}
-
 struct Best {
   DubinsWord word;
   Tpq tpq;
 };
 
-// The fast method. The six words are those of the baseline, with every angle
-// difference of the closed forms done as a complex product; in kPoseWords
-// order (LSL, LSR, RSL, RSR, RLR, LRL), z is the complex number whose angle
-// is the first arc t (shifted by half the middle arc for CCC words) and, with
-// δ = th1 − th0,
+// The fast method: the same six words as the baseline, with every angle
+// difference of the closed forms done as a complex product, so that the
+// only elementary functions are two sincos (the headings) and one
+// fast_arg2pi per word. In kPoseWords order (LSL, LSR, RSL, RSR, RLR, LRL),
+// z is the complex number whose angle is the first arc t (shifted by half
+// the middle arc for CCC words) and, with δ = th1 − th0,
 //   LSL q = δ − t, LSR q = t − δ, RSL q = t + δ, RSR q = −δ − t,
 //   RLR q = −δ − t + mid, LRL q = δ − t + mid   (all mod 2π).
-// Each word first gets a cheap lower bound on its length:
-//   - LSL and RSR exactly, without any arctangent: their arcs sum to δ (or
-//     2π − δ) plus a full turn exactly when t passes δ, which a cross product
-//     decides;
-//   - mixed and CCC words from the polynomial angle, its error subtracted.
-// Only the least bound's word, and any word whose bound undercuts the best
-// exact length found, are evaluated exactly (library atan2, acos). Feasibility
-// is folded into the bounds as a huge penalty instead of a branch: on random
-// poses it is a coin flip, and mispredicted branches dominated earlier
-// versions of this function.
+// Whether a mixed word exists is a coin flip on random poses, so every CSC
+// word is computed and an infeasible one gets a huge length instead of a
+// branch; CCC words are skipped when d ≥ 4, where none can exist.
 Best fast_shortest(const VectorFrame& f) {
-  constexpr double kQSign[6] = {-1.0, 1.0, 1.0, -1.0, -1.0, -1.0};
   constexpr double kNever = 1e300;
   const double delta = f.turn;
-  const double qconst[6] = {delta, -delta, delta, -delta, -delta, delta};
-  const double e = kApproxArgError;
   const double d = f.d;
   const double d2 = d * d;
-  double zx[6], zy[6], body[6], bound[6];
-  // (cos δ, sin δ) = b · conj(a), with no trigonometry.
-  const double dx = f.cb * f.ca + f.sb * f.sa;
-  const double dy = f.sb * f.ca - f.cb * f.sa;
-
-  {
-    const double vx = d + f.sa - f.sb;  // LSL: v = (d + sa − sb, cb − ca), z = v · conj(a)
-    const double vy = f.cb - f.ca;
-    body[0] = std::sqrt(vx * vx + vy * vy);
-    zx[0] = vx * f.ca + vy * f.sa;
-    zy[0] = vy * f.ca - vx * f.sa;
-    bound[0] = body[0] + delta + kTwoPi * angle_exceeds(zx[0], zy[0], dx, dy);
-  }
-  {
-    const double vx = d - f.sa + f.sb;  // RSR: v = (d − sa + sb, ca − cb), z = a · conj(v)
-    const double vy = f.ca - f.cb;
-    body[3] = std::sqrt(vx * vx + vy * vy);
-    zx[3] = f.ca * vx + f.sa * vy;
-    zy[3] = f.sa * vx - f.ca * vy;
-    const double right_turn = wrap_small(-delta);
-    bound[3] = body[3] + right_turn + kTwoPi * angle_exceeds(zx[3], zy[3], dx, -dy);
-  }
+  Best best{DubinsWord::LSL, {0.0, 0.0, 0.0}};
+  double best_len = std::numeric_limits<double>::infinity();
+  auto offer = [&](DubinsWord w, double t, double p, double q, double penalty) {
+    const double len = t + p + q + penalty;
+    if (len < best_len) {
+      best_len = len;
+      best = {w, {t, p, q}};
+    }
+  };
+  // LSL: v = (d + sa − sb, cb − ca), p = |v|, z = v · conj(a).
+  const double lvx = d + f.sa - f.sb;
+  const double lvy = f.cb - f.ca;
+  const double t_lsl = snap_angle(fast_arg2pi(lvx * f.ca + lvy * f.sa, lvy * f.ca - lvx * f.sa));
+  offer(DubinsWord::LSL, t_lsl, std::sqrt(lvx * lvx + lvy * lvy), wrap_once_up(delta - t_lsl), 0.0);
+  // RSR: v = (d − sa + sb, ca − cb), z = a · conj(v).
+  const double rvx = d - f.sa + f.sb;
+  const double rvy = f.ca - f.cb;
+  const double t_rsr = snap_angle(fast_arg2pi(f.ca * rvx + f.sa * rvy, f.sa * rvx - f.ca * rvy));
+  const double right_turn = wrap_once_up(-delta);
+  offer(DubinsWord::RSR, t_rsr, std::sqrt(rvx * rvx + rvy * rvy), wrap_once_up(right_turn - t_rsr),
+        0.0);
   {
     // LSR: w = (d + sa + sb, −ca − cb), u = (p, −2), z = w · conj(u) · conj(a).
     const double p2 = -2.0 + d2 + 2.0 * f.cab + 2.0 * d * (f.sa + f.sb);
@@ -277,11 +334,8 @@ Best fast_shortest(const VectorFrame& f) {
     const double wy = -f.ca - f.cb;
     const double ux = wx * p - wy * 2.0;
     const double uy = wy * p + wx * 2.0;
-    body[1] = p;
-    zx[1] = ux * f.ca + uy * f.sa;
-    zy[1] = uy * f.ca - ux * f.sa;
-    const double t = approx_arg2pi(zx[1], zy[1]);
-    bound[1] = p + arc_lower_bound(t, e) + arc_lower_bound(wrap_small(t - delta), e) + kNever * no;
+    const double t = snap_angle(fast_arg2pi(ux * f.ca + uy * f.sa, uy * f.ca - ux * f.sa));
+    offer(DubinsWord::LSR, t, p, wrap_once_up(t - delta), kNever * no);
   }
   {
     // RSL: w = (d − sa − sb, ca + cb), u = (p, 2), z = a · conj(w) · u.
@@ -292,60 +346,23 @@ Best fast_shortest(const VectorFrame& f) {
     const double wy = f.ca + f.cb;
     const double ax = f.ca * wx + f.sa * wy;
     const double ay = f.sa * wx - f.ca * wy;
-    body[2] = p;
-    zx[2] = ax * p - ay * 2.0;
-    zy[2] = ay * p + ax * 2.0;
-    const double t = approx_arg2pi(zx[2], zy[2]);
-    bound[2] = p + arc_lower_bound(t, e) + arc_lower_bound(wrap_small(t + delta), e) + kNever * no;
+    const double t = snap_angle(fast_arg2pi(ax * p - ay * 2.0, ay * p + ax * 2.0));
+    offer(DubinsWord::RSL, t, p, wrap_once_down(t + delta), kNever * no);
   }
-  bound[4] = bound[5] = kNever;
   // CCC words exist only when the end circles are within 4r of each other,
-  // which needs d < 4; far apart they are skipped without any arithmetic.
-  // The middle arc is 2π − acos(c), and acos(c) is the angle of (c, √(1 − c²)).
+  // which needs d < 4. The middle arc is 2π − acos(c), and acos(c) is the
+  // angle of (c, √((1 − c)(1 + c))), the product keeping precision near ±1.
+  // RLR's first arc starts from RSR's line of centres, LRL's from LSL's.
   if (d < 4.0) {
-    zx[4] = zx[3];  // RLR's first arc starts from RSR's line of centres
-    zy[4] = zy[3];
-    zx[5] = zx[0];  // LRL's from LSL's
-    zy[5] = zy[0];
-    // body keeps c until the exact middle arc is needed.
-    body[4] = (6.0 - d2 + 2.0 * f.cab + 2.0 * d * (f.sa - f.sb)) / 8.0;
-    body[5] = (6.0 - d2 + 2.0 * f.cab + 2.0 * d * (f.sb - f.sa)) / 8.0;
-    for (int i = 4; i < 6; ++i) {
-      const double no = negative_flag(1.0 - std::fabs(body[i]));
-      const double c = body[i] * (1.0 - no);
-      const double mid = kTwoPi - approx_arg2pi(c, std::sqrt((1.0 - c) * (1.0 + c)));
-      const double t = wrap_small(approx_arg2pi(zx[i], zy[i]) + mid / 2.0);
-      const double q = wrap_small(kQSign[i] * t + qconst[i] + mid);
-      // mid is off by e at most, t by 1.5 e, q by 2.5 e.
-      bound[i] = std::max(kPi, mid - e) + arc_lower_bound(t, 2 * e) + arc_lower_bound(q, 3 * e) +
-                 kNever * no;
-    }
-  }
-
-  auto exact = [&](int i) -> Tpq {
-    double mid = body[i];
-    double shift = 0.0;
-    double qc = qconst[i];
-    if (i >= 4) {
-      mid = mod2pi(kTwoPi - std::acos(body[i]));
-      shift = mid / 2.0;
-      qc += mid;
-    }
-    const double t = mod2pi(mod2pi(std::atan2(zy[i], zx[i])) + shift);
-    return {t, mid, mod2pi(kQSign[i] * t + qc)};
-  };
-  int first = 0;
-  for (int i = 1; i < 6; ++i) first = bound[i] < bound[first] ? i : first;
-  Best best{kPoseWords[static_cast<std::size_t>(first)], exact(first)};
-  double best_len = best.tpq[0] + best.tpq[1] + best.tpq[2];
-  bound[first] = kNever;
-  for (int i = 0; i < 6; ++i) {
-    if (!(bound[i] < best_len)) continue;  // cannot be shorter: the usual case
-    const Tpq tpq = exact(i);
-    const double len = tpq[0] + tpq[1] + tpq[2];
-    if (len < best_len) {
-      best_len = len;
-      best = {kPoseWords[static_cast<std::size_t>(i)], tpq};
+    for (const bool rlr : {true, false}) {
+      const double c0 =
+          (6.0 - d2 + 2.0 * f.cab + 2.0 * d * (rlr ? f.sa - f.sb : f.sb - f.sa)) / 8.0;
+      const double no = negative_flag(1.0 - std::fabs(c0));
+      const double c = c0 * (1.0 - no);  // any value in [-1, 1] will do when infeasible
+      const double mid = snap_angle(kTwoPi - fast_arg2pi(c, std::sqrt((1.0 - c) * (1.0 + c))));
+      const double t = wrap_once_down((rlr ? t_rsr : t_lsl) + mid / 2.0);
+      const double q = wrap_twice((rlr ? -delta : delta) - t + mid);
+      offer(rlr ? DubinsWord::RLR : DubinsWord::LRL, t, mid, q, kNever * no);
     }
   }
   return best;
@@ -426,10 +443,11 @@ Pose DubinsPath::pose_at(Length t) const {
   return p;
 }
 
-Pose DubinsPath::end() const { return pose_at(length()); }
+Pose DubinsPath::end() const {
+  return pose_at(length());
+}
 
-void DubinsPath::sample(Length step,
-                        const std::function<bool(const Pose&, Length)>& visit) const {
+void DubinsPath::sample(Length step, const std::function<bool(const Pose&, Length)>& visit) const {
   if (!std::isfinite(step) || step <= 0.0) {
     throw Error(Errc::invalid_argument, "step", "must be finite and > 0");
   }

@@ -78,8 +78,9 @@ class DubinsPath {
   std::array<Length, 3> lengths_;
 };
 
-/// The shortest pose-to-pose path. Evaluates words in order of a cheap lower
-/// bound and stops when no remaining word can win (see docs/dubins.md).
+/// The shortest pose-to-pose path: the six words with shared trigonometry
+/// and table-driven sincos/arctangent (see docs/dubins.md). Agrees with
+/// dubins_shortest_all_words to 1e-9.
 DubinsPath dubins_shortest(const Pose& from, const Pose& to, double radius);
 
 /// The length of dubins_shortest(from, to, radius), without building the path.

@@ -50,9 +50,13 @@ inline double squared_distance(Point a, Point b) {
   return dx * dx + dy * dy;
 }
 
-inline Length distance(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
+inline Length distance(Point a, Point b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
-inline bool is_finite(Point p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+inline bool is_finite(Point p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
 inline bool is_finite(const Pose& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.heading);
 }

@@ -31,23 +31,23 @@ std::vector<double> parse_line(const std::string& line) {
   std::vector<double> v;
   std::size_t i = 0;
   while (true) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+      ++i;
     if (i >= line.size()) break;
     std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r')
+      ++j;
     if (v.size() == 7) throw std::string("more than 7 fields");
     double x = 0.0;
     const auto res = std::from_chars(line.data() + i, line.data() + j, x);
     if (res.ec != std::errc() || res.ptr != line.data() + j) {
-      throw std::string(kFieldNames[v.size()]) + ": not a number: '" + line.substr(i, j - i) +
-          "'";
+      throw std::string(kFieldNames[v.size()]) + ": not a number: '" + line.substr(i, j - i) + "'";
     }
     v.push_back(x);
     i = j;
   }
   if (v.size() < 7) {
-    throw std::string("expected 7 fields (x0 y0 th0 x1 y1 th1 r), got ") +
-        std::to_string(v.size());
+    throw std::string("expected 7 fields (x0 y0 th0 x1 y1 th1 r), got ") + std::to_string(v.size());
   }
   return v;
 }

@@ -59,7 +59,9 @@ TEST_CASE("dubins: every named error", "[dubins][errors]") {
   }
   const double nan = std::nan("");
   CHECK(code_of([&] { dubins_shortest({nan, 0, 0}, b, 1); }) == Errc::non_finite);
-  CHECK(code_of([&] { dubins_shortest(a, {0, std::numeric_limits<double>::infinity(), 0}, 1); }) == Errc::non_finite);
+  CHECK(code_of([&] {
+          dubins_shortest(a, {0, std::numeric_limits<double>::infinity(), 0}, 1);
+        }) == Errc::non_finite);
   CHECK(code_of([&] { dubins_shortest(a, {0, 0, nan}, 1); }) == Errc::non_finite);
   CHECK(code_of([&] { dubins_distance(a, {0, 0, nan}, 1); }) == Errc::non_finite);
   CHECK(code_of([&] { dubins_to_point(a, {nan, 1}, 1); }) == Errc::non_finite);
@@ -234,5 +236,24 @@ TEST_CASE("dubins_to_point: never longer than any arrival heading", "[dubins]") 
     // With its own arrival heading the pose-to-pose optimum is the same path.
     const Pose arrival{target.x, target.y, free.end().heading};
     REQUIRE(dubins_distance(c.a, arrival, c.r) == Approx(free.length()).epsilon(1e-9).margin(1e-9));
+  }
+}
+
+TEST_CASE("dubins: headings far outside [0, 2π) give the same path", "[dubins]") {
+  // Exercises the fast method's argument reduction (and its library
+  // fallback beyond |heading| = 1e4) against the same headings reduced.
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 2000; ++i) {
+    const Case c = random_case(rng);
+    const double base = dubins_distance(c.a, c.b, c.r);
+    const double scale = distance(c.a.point(), c.b.point()) + c.r;
+    for (const double turns : {1.0, -3.0, 150.0, -1500.0, 40000.0}) {
+      Pose a = c.a;
+      Pose b = c.b;
+      a.heading += kTwoPi * turns;
+      b.heading -= kTwoPi * turns;
+      INFO("case " << i << " turns " << turns);
+      REQUIRE(std::fabs(dubins_distance(a, b, c.r) - base) <= 1e-9 * scale);
+    }
   }
 }

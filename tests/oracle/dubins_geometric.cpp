@@ -10,11 +10,21 @@ namespace {
 struct V {
   double x, y;
 };
-V operator-(V a, V b) { return {a.x - b.x, a.y - b.y}; }
-V operator+(V a, V b) { return {a.x + b.x, a.y + b.y}; }
-V operator*(double s, V a) { return {s * a.x, s * a.y}; }
-double norm(V a) { return std::sqrt(a.x * a.x + a.y * a.y); }
-double ang(V a) { return std::atan2(a.y, a.x); }
+V operator-(V a, V b) {
+  return {a.x - b.x, a.y - b.y};
+}
+V operator+(V a, V b) {
+  return {a.x + b.x, a.y + b.y};
+}
+V operator*(double s, V a) {
+  return {s * a.x, s * a.y};
+}
+double norm(V a) {
+  return std::sqrt(a.x * a.x + a.y * a.y);
+}
+double ang(V a) {
+  return std::atan2(a.y, a.x);
+}
 
 // Counter-clockwise sweep from angle a to angle b, in [0, 2π); sweeps within
 // 1e-10 of a full turn are rounding and count as none.
