@@ -3,11 +3,13 @@ add_library(uavroute_core STATIC
   error.cpp
   geometry.cpp
   dubins.cpp
+  mst.cpp
+  delaunay.cpp
 )
 target_include_directories(uavroute_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavroute_core
   PUBLIC Eigen3::Eigen
-  PRIVATE uavroute_warnings)
+  PRIVATE CGAL::CGAL uavroute_warnings)
 target_compile_features(uavroute_core PUBLIC cxx_std_20)
 # Math functions never set errno here (inputs are checked first), so sqrt and
 # friends can compile to single instructions on the hot paths.

@@ -8,6 +8,7 @@ target_link_libraries(uavroute_oracles PUBLIC uavroute_core PRIVATE uavroute_war
 add_executable(uavroute_tests
   test_main.cpp
   core/dubins_test.cpp
+  core/mst_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_oracles Catch2::Catch2
   uavroute_warnings)

@@ -239,7 +239,7 @@ TEST_CASE("dubins_to_point: never longer than any arrival heading", "[dubins]") 
   }
 }
 
-TEST_CASE("dubins: headings far outside [0, 2π) give the same path", "[dubins]") {
+TEST_CASE("dubins: headings of many turns give the same path", "[dubins]") {
   // Exercises the fast method's argument reduction (and its library
   // fallback beyond |heading| = 1e4) against the same headings reduced.
   std::mt19937_64 rng(5);
