@@ -25,6 +25,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/types.hpp"
 
 namespace uavroute {
@@ -78,6 +79,7 @@ SpanningTree prim_mst(std::size_t n, Cost&& cost) {
     for (std::size_t k = 0; k < open.size(); ++k) {
       const VertexId v = open[k];
       const Length w = cost(current, v);
+      if (w != w) throw Error(Errc::invalid_argument, "cost", "the cost callback returned NaN");
       // Comparing weights first is the common case; ends break exact ties.
       if (w <= best[v].w) {
         const Edge cand = make_edge(current, v, w);

@@ -63,6 +63,16 @@ TEST_CASE("mst: edge cases", "[mst]") {
   }
 }
 
+TEST_CASE("mst: a NaN cost is a named error", "[mst]") {
+  try {
+    prim_mst(3, [](VertexId i, VertexId j) { return i + j == 3 ? std::nan("") : 1.0; });
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.code() == Errc::invalid_argument);
+    CHECK(e.field() == "cost");
+  }
+}
+
 TEST_CASE("mst: a hand-drawn graph", "[mst]") {
   //   0 --1-- 1
   //   |     / |
