@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <string>
 
 namespace uavroute {
 
@@ -48,6 +49,15 @@ SpanningTree make_tree(std::vector<Edge> edges) {
 }
 
 SpanningTree kruskal_mst(std::size_t n, std::vector<Edge> edges) {
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const Edge& e = edges[k];
+    if (e.u >= n || e.v >= n) {
+      throw Error(Errc::invalid_argument, "edges[" + std::to_string(k) + "]",
+                  "names a vertex outside 0.." + std::to_string(n == 0 ? 0 : n - 1));
+    }
+    if (e.w != e.w)
+      throw Error(Errc::invalid_argument, "edges[" + std::to_string(k) + "].w", "is NaN");
+  }
   std::sort(edges.begin(), edges.end(), edge_less);
   DisjointSets sets(n);
   std::vector<Edge> out;

@@ -73,6 +73,16 @@ TEST_CASE("mst: a NaN cost is a named error", "[mst]") {
   }
 }
 
+TEST_CASE("mst: Kruskal rejects edges outside the graph", "[mst]") {
+  try {
+    kruskal_mst(3, {{0, 1, 1.0}, {1, 3, 2.0}});
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.code() == Errc::invalid_argument);
+    CHECK(e.field() == "edges[1]");
+  }
+}
+
 TEST_CASE("mst: a hand-drawn graph", "[mst]") {
   //   0 --1-- 1
   //   |     / |
