@@ -133,13 +133,28 @@ std::optional<Tpq> word_by_angles(const AngleFrame& f, DubinsWord w) {
 // inputs are finite by construction.
 
 struct TrigTables {
-  std::array<double, 9> atan_eighths;  // atan(j / 8)
-  std::array<double, 65> sin_steps;    // sin(j π / 128), j = 0 .. 64
+  std::array<double, 17> atan_steps;  // atan(j / 16)
+  std::array<double, 256> sin_steps;  // sin(j π / 128), j = 0 .. 255
+  // Unfolding an octant: angle = base + sign · (angle in the first octant),
+  // indexed by steep | west << 1 | south << 2.
+  std::array<double, 8> octant_base;
+  std::array<double, 8> octant_sign;
   TrigTables() {
-    for (int j = 0; j <= 8; ++j)
-      atan_eighths[static_cast<std::size_t>(j)] = std::atan(j / 8.0);
-    for (int j = 0; j <= 64; ++j)
+    for (int j = 0; j <= 16; ++j)
+      atan_steps[static_cast<std::size_t>(j)] = std::atan(j / 16.0);
+    for (int j = 0; j < 256; ++j)
       sin_steps[static_cast<std::size_t>(j)] = std::sin(j * kPi / 128);
+    for (int o = 0; o < 8; ++o) {
+      // Apply the three reflections in order, steep (π/2 − r), west (π − r),
+      // south (2π − r), tracking r ↦ base + sign · r.
+      double base = 0.0;
+      double sign = 1.0;
+      if (o & 1) base = kPi / 2 - base, sign = -sign;
+      if (o & 2) base = kPi - base, sign = -sign;
+      if (o & 4) base = kTwoPi - base, sign = -sign;
+      octant_base[static_cast<std::size_t>(o)] = base;
+      octant_sign[static_cast<std::size_t>(o)] = sign;
+    }
   }
 };
 const TrigTables kTrig;
@@ -159,26 +174,9 @@ inline void fast_sincos(double x, double& s, double& c) {
   const double kf = std::nearbyint(x * (1.0 / kStep));
   const double u = (x - kf * kStepHi) - kf * kStepLo;
   const int k = static_cast<int>(kf) & 255;  // the angle k·π/128 mod 2π
-  // sin(kπ/128) and cos(kπ/128) from the quarter-wave table.
-  const int quadrant = k >> 6;
-  const int m = k & 63;
-  const double sm = kTrig.sin_steps[static_cast<std::size_t>(m)];
-  const double cm = kTrig.sin_steps[static_cast<std::size_t>(64 - m)];
-  double sk, ck;
-  switch (quadrant) {
-    case 0:
-      sk = sm, ck = cm;
-      break;
-    case 1:
-      sk = cm, ck = -sm;
-      break;
-    case 2:
-      sk = -sm, ck = -cm;
-      break;
-    default:
-      sk = -cm, ck = sm;
-      break;
-  }
+  // Table lookups, not a switch on the quadrant: the quadrant is a coin flip.
+  const double sk = kTrig.sin_steps[static_cast<std::size_t>(k)];
+  const double ck = kTrig.sin_steps[static_cast<std::size_t>((k + 64) & 255)];
   const double u2 = u * u;
   const double su =
       u * (1.0 + u2 * (-1.0 / 6 + u2 * (1.0 / 120 + u2 * (-1.0 / 5040 + u2 * (1.0 / 362880)))));
@@ -191,10 +189,12 @@ inline void fast_sincos(double x, double& s, double& c) {
 
 // The angle of (x, y) in [0, 2π):
 //   1. fold (x, y) into the first octant: a = min/max of |x|, |y| ∈ [0, 1];
-//   2. atan(a) = atan(c) + atan(u) with c = j/8 the nearest eighth and
-//      u = (a − c) / (1 + a c), so |u| ≤ 1/16;
-//   3. atan(u) by its Taylor series to u¹³;
-//   4. unfold octant and quadrant with 0/1 flags taken from sign bits.
+//   2. atan(a) = atan(c) + atan(u) with c = j/16 the nearest sixteenth and
+//      u = (a − c) / (1 + a c), so |u| ≤ 1/32;
+//   3. atan(u) by its Taylor series to u⁹ (the first omitted term, u¹¹/11,
+//      is below 3e-18);
+//   4. unfold the octant with a table indexed by three bits (which of |x|,
+//      |y| is larger, and the two signs).
 inline double fast_arg2pi(double x, double y) {
   const double ax = std::fabs(x);
   const double ay = std::fabs(y);
@@ -206,23 +206,19 @@ inline double fast_arg2pi(double x, double y) {
   const double hi = std::bit_cast<double>((by & steep_mask) | (bx & ~steep_mask));
   const double lo = std::bit_cast<double>((bx & steep_mask) | (by & ~steep_mask));
   const double a = lo / (hi + std::numeric_limits<double>::min());
-  const int j = static_cast<int>(a * 8.0 + 0.5);
-  const double c = j * 0.125;
+  const int j = static_cast<int>(a * 16.0 + 0.5);
+  const double c = j * 0.0625;
   const double u = (a - c) / (1.0 + a * c);
   const double u2 = u * u;
-  const double series =
-      u *
-      (1.0 + u2 * (-1.0 / 3 +
-                   u2 * (1.0 / 5 +
-                         u2 * (-1.0 / 7 + u2 * (1.0 / 9 + u2 * (-1.0 / 11 + u2 * (1.0 / 13)))))));
-  double r = kTrig.atan_eighths[static_cast<std::size_t>(j)] + series;
-  const double steep = static_cast<double>(static_cast<int>(steep_mask & 1));
-  r = steep * (kPi / 2.0) + (1.0 - 2.0 * steep) * r;
-  const double west = negative_flag(x);
-  r = west * kPi + (1.0 - 2.0 * west) * r;
-  const double south = negative_flag(y);
-  r = south * kTwoPi + (1.0 - 2.0 * south) * r;
-  return r;
+  // u − u³/3 + … + u⁹/9 by Estrin's scheme: the terms are combined in a
+  // tree, not a chain, which halves the latency of the series.
+  const double u4 = u2 * u2;
+  const double series = u * ((1.0 - u2 / 3) + u4 * ((1.0 / 5 - u2 / 7) + u4 * (1.0 / 9)));
+  const double r = kTrig.atan_steps[static_cast<std::size_t>(j)] + series;
+  const std::size_t octant =
+      static_cast<std::size_t>((steep_mask & 1) | ((std::bit_cast<std::uint64_t>(x) >> 63) << 1) |
+                               ((std::bit_cast<std::uint64_t>(y) >> 63) << 2));
+  return kTrig.octant_base[octant] + kTrig.octant_sign[octant] * r;
 }
 
 // Reductions for the hot path, where each argument's range is known:
