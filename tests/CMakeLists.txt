@@ -1,6 +1,7 @@
 # Test oracles: independent, slow, plain implementations used only here.
 add_library(uavroute_oracles STATIC
   oracle/dubins_geometric.cpp
+  oracle/exact.cpp
 )
 target_include_directories(uavroute_oracles PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavroute_oracles PUBLIC uavroute_core PRIVATE uavroute_warnings)
@@ -9,6 +10,7 @@ add_executable(uavroute_tests
   test_main.cpp
   core/dubins_test.cpp
   core/mst_test.cpp
+  core/tour_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_oracles Catch2::Catch2
   uavroute_warnings)
