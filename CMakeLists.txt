@@ -36,6 +36,11 @@ endif()
 # Project-wide warning policy, applied target by target.
 add_library(uavroute_warnings INTERFACE)
 target_compile_options(uavroute_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict inside libstdc++'s std::string operator+ at -O3
+# (GCC bug 105329, a false positive); it is not about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(uavroute_warnings INTERFACE -Wno-restrict)
+endif()
 if(UAVROUTE_WERROR)
   target_compile_options(uavroute_warnings INTERFACE -Werror)
 endif()

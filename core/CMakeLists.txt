@@ -8,6 +8,8 @@ add_library(uavroute_core STATIC
   tour.cpp
   held_karp.cpp
   lemon_matching.cpp
+  problem.cpp
+  routing.cpp
 )
 # LEMON 1.3 needs std::allocator::construct, which C++20 removed: its one
 # translation unit is C++17 (the later -std flag wins).

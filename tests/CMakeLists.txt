@@ -11,6 +11,7 @@ add_executable(uavroute_tests
   core/dubins_test.cpp
   core/mst_test.cpp
   core/tour_test.cpp
+  core/routing_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_oracles Catch2::Catch2
   uavroute_warnings)
