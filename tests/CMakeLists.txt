@@ -27,3 +27,7 @@ target_link_libraries(make_dubins_reference PRIVATE uavroute_oracles uavroute_wa
 add_test(NAME cli.dubins COMMAND ${CMAKE_COMMAND}
   -DCLI=$<TARGET_FILE:uavroute> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dubins_cli_test.cmake)
+add_test(NAME cli.solve COMMAND ${CMAKE_COMMAND}
+  -DCLI=$<TARGET_FILE:uavroute> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/solve_cli_test.cmake)

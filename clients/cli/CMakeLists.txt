@@ -2,6 +2,9 @@
 add_executable(uavroute
   main.cpp
   dubins_command.cpp
+  solve_command.cpp
+  problem_json.cpp
 )
-target_link_libraries(uavroute PRIVATE uavroute_core uavroute_warnings)
+target_include_directories(uavroute PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavroute PRIVATE uavroute_core nlohmann_json::nlohmann_json uavroute_warnings)
 target_compile_definitions(uavroute PRIVATE UAVROUTE_VERSION="${PROJECT_VERSION}")

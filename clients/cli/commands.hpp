@@ -10,5 +10,6 @@ namespace uavroute::cli {
 using Args = std::span<const std::string_view>;
 
 int dubins_command(Args args);
+int solve_command(Args args);
 
 }  // namespace uavroute::cli

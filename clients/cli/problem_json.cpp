@@ -1,0 +1,204 @@
+#include "clients/cli/problem_json.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/geometry.hpp"
+
+namespace uavroute::cli {
+
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void bad(const std::string& field, const std::string& reason) {
+  throw Error(Errc::invalid_argument, field, reason);
+}
+
+void only_fields(const json& j, const std::string& where, std::set<std::string> allowed) {
+  if (!j.is_object()) bad(where, "expected an object");
+  for (const auto& [key, value] : j.items()) {
+    if (!allowed.count(key)) bad(where + "." + key, "unknown field");
+  }
+}
+
+double number(const json& j, const std::string& where, const char* key,
+              std::optional<double> fallback = std::nullopt) {
+  const std::string field = where + "." + key;
+  if (!j.contains(key)) {
+    if (fallback) return *fallback;
+    bad(field, "missing");
+  }
+  const json& v = j.at(key);
+  if (!v.is_number()) bad(field, "expected a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw Error(Errc::non_finite, field, "must be a finite number");
+  return x;
+}
+
+std::string text(const json& j, const std::string& where, const char* key) {
+  const std::string field = where + "." + key;
+  if (!j.contains(key)) bad(field, "missing");
+  if (!j.at(key).is_string()) bad(field, "expected a string");
+  return j.at(key).get<std::string>();
+}
+
+const json& array(const json& j, const char* key) {
+  static const json empty = json::array();
+  if (!j.contains(key)) return empty;
+  if (!j.at(key).is_array()) bad(key, "expected an array");
+  return j.at(key);
+}
+
+}  // namespace
+
+Problem problem_from_json(const json& j) {
+  only_fields(j, "problem", {"uavs", "destinations", "terminals", "max_uavs"});
+  Problem p;
+  const json& uavs = array(j, "uavs");
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    const std::string w = "uavs[" + std::to_string(i) + "]";
+    const json& u = uavs[i];
+    only_fields(u, w, {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home"});
+    Uav uav;
+    uav.id = text(u, w, "id");
+    uav.pose = {number(u, w, "x"), number(u, w, "y"), number(u, w, "heading", 0.0)};
+    uav.turn_radius = number(u, w, "turn_radius", 0.0);
+    uav.fixed_cost = number(u, w, "fixed_cost", 0.0);
+    if (u.contains("home")) {
+      const json& h = u.at("home");
+      only_fields(h, w + ".home", {"x", "y", "heading"});
+      uav.home = Pose{number(h, w + ".home", "x"), number(h, w + ".home", "y"),
+                      number(h, w + ".home", "heading", 0.0)};
+    }
+    p.uavs.push_back(std::move(uav));
+  }
+  const json& dests = array(j, "destinations");
+  for (std::size_t i = 0; i < dests.size(); ++i) {
+    const std::string w = "destinations[" + std::to_string(i) + "]";
+    only_fields(dests[i], w, {"id", "x", "y"});
+    p.destinations.push_back(
+        {text(dests[i], w, "id"), {number(dests[i], w, "x"), number(dests[i], w, "y")}});
+  }
+  const json& terms = array(j, "terminals");
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const std::string w = "terminals[" + std::to_string(i) + "]";
+    only_fields(terms[i], w, {"id", "x", "y"});
+    p.terminals.push_back(
+        {text(terms[i], w, "id"), {number(terms[i], w, "x"), number(terms[i], w, "y")}});
+  }
+  if (j.contains("max_uavs")) {
+    const json& v = j.at("max_uavs");
+    if (!v.is_number_integer() || v.get<long long>() < 0) {
+      bad("max_uavs", "expected a whole number >= 0");
+    }
+    p.max_uavs = v.get<std::size_t>();
+  }
+  validate(p);
+  return p;
+}
+
+json solution_to_json(const Problem& problem, const Solution& s) {
+  json routes = json::array();
+  for (const Route& r : s.routes) {
+    json seq = json::array();
+    for (std::size_t d : r.sequence)
+      seq.push_back(problem.destinations[d].id);
+    const std::string end = r.terminal ? problem.terminals[*r.terminal].id : "home";
+    json legs = json::array();
+    for (const Leg& l : r.legs) {
+      legs.push_back({{"to", l.to == Leg::kEnd ? end : problem.destinations[l.to].id},
+                      {"word", std::string(word_name(l.word))},
+                      {"length", l.length},
+                      {"arrival_heading", l.arrival_heading}});
+    }
+    routes.push_back({{"uav", problem.uavs[r.uav].id},
+                      {"sequence", seq},
+                      {"end", end},
+                      {"length", r.length},
+                      {"legs", legs}});
+  }
+  json out = {{"algorithm", s.algorithm},
+              {"cost", s.cost},
+              {"lower_bound", s.lower_bound},
+              {"routes", routes}};
+  // gap = cost / lower bound − 1: how far from optimal, at worst.
+  out["gap"] = s.lower_bound > 0 ? json(s.cost / s.lower_bound - 1.0) : json(nullptr);
+  return out;
+}
+
+Problem problem_from_tsplib(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  long line_no = 0;
+  bool coords = false;
+  bool euc2d = false;
+  long dimension = -1;
+  Problem p;
+  auto fail = [&](const std::string& reason) {
+    throw Error(Errc::invalid_argument, "line " + std::to_string(line_no), reason);
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    if (line.rfind("EOF", 0) == 0) break;
+    if (!coords) {
+      const auto colon = line.find(':');
+      std::string key = line.substr(0, colon);
+      key.erase(key.find_last_not_of(" \t") + 1);
+      std::string value = colon == std::string::npos ? "" : line.substr(colon + 1);
+      value.erase(0, value.find_first_not_of(" \t"));
+      value.erase(value.find_last_not_of(" \t") + 1);
+      if (key == "NODE_COORD_SECTION") {
+        if (!euc2d) fail("only EDGE_WEIGHT_TYPE : EUC_2D is supported");
+        coords = true;
+      } else if (key == "EDGE_WEIGHT_TYPE") {
+        euc2d = value == "EUC_2D";
+        if (!euc2d) fail("EDGE_WEIGHT_TYPE " + value + " is not supported (EUC_2D only)");
+      } else if (key == "DIMENSION") {
+        char* end = nullptr;
+        dimension = std::strtol(value.c_str(), &end, 10);
+        if (value.empty() || *end != '\0' || dimension < 0) fail("DIMENSION: not a whole number");
+      }
+      continue;
+    }
+    std::istringstream ls(line);
+    std::string id;
+    double x = 0.0;
+    double y = 0.0;
+    if (!(ls >> id >> x >> y)) fail("expected 'index x y'");
+    if (p.uavs.empty()) {
+      p.uavs.push_back({"city" + id, {x, y, 0.0}, 0.0, 0.0, std::nullopt});
+    } else {
+      p.destinations.push_back({id, {x, y}});
+    }
+  }
+  if (!coords) throw Error(Errc::invalid_argument, "NODE_COORD_SECTION", "missing");
+  const long cities = static_cast<long>(p.destinations.size() + p.uavs.size());
+  if (dimension >= 0 && cities != dimension) {
+    throw Error(Errc::invalid_argument, "DIMENSION",
+                "says " + std::to_string(dimension) + " but " + std::to_string(cities) +
+                    " cities are listed");
+  }
+  validate(p);
+  return p;
+}
+
+long long tsplib_length(const Problem& problem, const Solution& s) {
+  long long total = 0;
+  for (const Route& r : s.routes) {
+    Point at = problem.uavs[r.uav].pose.point();
+    for (std::size_t d : r.sequence) {
+      total += std::llround(distance(at, problem.destinations[d].at));
+      at = problem.destinations[d].at;
+    }
+    total += std::llround(distance(at, problem.uavs[r.uav].home_pose().point()));
+  }
+  return total;
+}
+
+}  // namespace uavroute::cli
