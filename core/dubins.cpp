@@ -80,13 +80,18 @@ std::optional<Tpq> word_by_angles(const AngleFrame& f, DubinsWord w) {
     case DubinsWord::LSL: {
       const double p2 = 2.0 + d2 - 2.0 * f.cab + 2.0 * d * (f.sa - f.sb);
       if (p2 < 0.0) return std::nullopt;
-      const double phi = std::atan2(f.cb - f.ca, d + f.sa - f.sb);
+      // Coincident circles (a zero vector) are a pure arc: take t = 0.
+      const double vx = d + f.sa - f.sb;
+      const double vy = f.cb - f.ca;
+      const double phi = (vx == 0.0 && vy == 0.0) ? f.alpha : std::atan2(vy, vx);
       return Tpq{mod2pi(phi - f.alpha), std::sqrt(p2), mod2pi(f.beta - phi)};
     }
     case DubinsWord::RSR: {
       const double p2 = 2.0 + d2 - 2.0 * f.cab + 2.0 * d * (f.sb - f.sa);
       if (p2 < 0.0) return std::nullopt;
-      const double phi = std::atan2(f.ca - f.cb, d - f.sa + f.sb);
+      const double vx = d - f.sa + f.sb;
+      const double vy = f.ca - f.cb;
+      const double phi = (vx == 0.0 && vy == 0.0) ? f.alpha : std::atan2(vy, vx);
       return Tpq{mod2pi(f.alpha - phi), std::sqrt(p2), mod2pi(phi - f.beta)};
     }
     case DubinsWord::LSR: {
@@ -218,6 +223,9 @@ inline double fast_arg2pi(double x, double y) {
   const std::size_t octant =
       static_cast<std::size_t>((steep_mask & 1) | ((std::bit_cast<std::uint64_t>(x) >> 63) << 1) |
                                ((std::bit_cast<std::uint64_t>(y) >> 63) << 2));
+  // The zero vector (coincident turning circles) has angle 0, whatever the
+  // signs of its zeros: a rare, predictable branch.
+  if (hi == 0.0) return 0.0;
   return kTrig.octant_base[octant] + kTrig.octant_sign[octant] * r;
 }
 

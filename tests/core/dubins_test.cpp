@@ -87,6 +87,13 @@ TEST_CASE("dubins: hand-checked cases of each word", "[dubins]") {
   // Straight ahead: no turning at all.
   CHECK(dubins_shortest(o, {10, 0, 0}, 1).length() == Approx(10.0).epsilon(1e-12));
   CHECK(dubins_shortest(o, o, 3).length() == Approx(0.0).margin(1e-12));
+  // Coincident poses, whatever the heading (signed zeros must not make a loop).
+  for (double h : {-2.5, -kPi, -1.0, 0.0, 0.7, kPi / 2, 3.0, 7.0}) {
+    const Pose p{12.5, -3.0, h};
+    CHECK(dubins_shortest(p, p, 10).length() == Approx(0.0).margin(1e-9));
+    CHECK(dubins_shortest_all_words(p, p, 10).length() == Approx(0.0).margin(1e-9));
+    CHECK(oracle::geometric_dubins(p, p, 10).length == Approx(0.0).margin(1e-9));
+  }
 
   // Quarter left to (1, 1) north, 3 straight, quarter left to (0, 5) west:
   // LSL, π + 3.

@@ -390,3 +390,37 @@ TEST_CASE("routing: SDTSP, Rao's transformation is exact", "[routing][oracle]") 
     if (equal) CHECK(s.cost <= 1.5 * opt + 1e-9);
   }
 }
+
+TEST_CASE("routing: alternating, every other leg straight", "[routing]") {
+  // Legs 1→2, 3→4, … are flown straight; every other leg is a Dubins path
+  // no longer than its chord + κπr (κ = 2.658), so the route is at most its
+  // Euclidean length + (number of Dubins legs) · κπr.
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> rr(1.0, 30.0);
+  for (int trial = 0; trial < 150; ++trial) {
+    Problem p = random_problem(rng, 1, static_cast<std::size_t>(trial % 12), trial % 3);
+    p.uavs[0].turn_radius = rr(rng);
+    const Solution s = solve_alternating(p);
+    check_valid(p, s);
+    const Route& r = s.routes[0];
+    Point at = p.uavs[0].pose.point();
+    double euclid_len = 0.0;
+    int straight = 0;
+    for (std::size_t i = 0; i < r.legs.size(); ++i) {
+      const Point to =
+          r.legs[i].to == Leg::kEnd ? p.uavs[0].pose.point() : p.destinations[r.legs[i].to].at;
+      const double chord = distance(at, to);
+      euclid_len += chord;
+      CHECK(r.legs[i].length >= chord - 1e-9);
+      if (i % 2 == 1 && i + 1 < r.legs.size()) {
+        // Leg from position i (odd) to i + 1: both headings on the chord.
+        CHECK(r.legs[i].length == Approx(chord).epsilon(1e-9).margin(1e-9));
+        ++straight;
+      }
+      at = to;
+    }
+    const double dubins_legs = static_cast<double>(r.legs.size()) - straight;
+    INFO("trial " << trial);
+    CHECK(s.cost <= euclid_len + dubins_legs * 2.658 * kPi * p.uavs[0].turn_radius + 1e-9);
+  }
+}
