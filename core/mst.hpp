@@ -66,13 +66,15 @@ SpanningTree prim_mst(std::size_t n, Cost&& cost) {
   if (n <= 1) return {};
   std::vector<Edge> out;
   out.reserve(n - 1);
-  // best[v] is the lightest known edge from the tree to v (in edge_less
-  // order); joined vertices are swapped to the back of `open` so that the
-  // scan touches only the vertices still outside the tree.
-  std::vector<Edge> best(n, Edge{kNoVertex, kNoVertex, std::numeric_limits<Length>::infinity()});
+  // open[k] is a vertex still outside the tree and key[k] the lightest known
+  // edge from the tree to it (in edge_less order). Joined vertices are
+  // swapped out of both, so the scan touches only what is left, in order.
   std::vector<VertexId> open(n - 1);
-  for (VertexId v = 1; v < n; ++v)
+  std::vector<Edge> key(n - 1);
+  for (VertexId v = 1; v < n; ++v) {
     open[v - 1] = v;
+    key[v - 1] = Edge{kNoVertex, kNoVertex, std::numeric_limits<Length>::infinity()};
+  }
   VertexId current = 0;
   while (!open.empty()) {
     std::size_t next = 0;
@@ -80,18 +82,20 @@ SpanningTree prim_mst(std::size_t n, Cost&& cost) {
       const VertexId v = open[k];
       const Length w = cost(current, v);
       if (w != w) throw Error(Errc::invalid_argument, "cost", "the cost callback returned NaN");
-      // Comparing weights first is the common case; ends break exact ties.
-      if (w <= best[v].w) {
-        const Edge cand = make_edge(current, v, w);
-        if (w < best[v].w || edge_less(cand, best[v])) best[v] = cand;
+      // Weights decide almost always; the ends break exact ties.
+      if (w < key[k].w || (w == key[k].w && edge_less(make_edge(current, v, w), key[k]))) {
+        key[k] = make_edge(current, v, w);
       }
-      if (k > 0 && edge_less(best[v], best[open[next]])) next = k;
+      if (key[k].w < key[next].w || (key[k].w == key[next].w && edge_less(key[k], key[next]))) {
+        next = k;
+      }
     }
-    const VertexId v = open[next];
-    out.push_back(best[v]);
+    out.push_back(key[next]);
+    current = open[next];
     open[next] = open.back();
+    key[next] = key.back();
     open.pop_back();
-    current = v;
+    key.pop_back();
   }
   return make_tree(std::move(out));
 }

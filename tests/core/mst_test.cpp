@@ -2,6 +2,8 @@
 // the Delaunay-based geometric MST must return the same edge set.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "core/error.hpp"
@@ -148,8 +150,28 @@ TEST_CASE("mst: Prim and the geometric MST agree on 1,000 and 20,000 points", "[
   prim_agrees_with_geometric(20000);
 }
 
-// Dense Prim at 100,000 points takes about 90 s here: hidden from the default
-// run, run it with `build/bin/uavroute_tests "[large]"`.
-TEST_CASE("mst: Prim and the geometric MST agree on 100,000 points", "[.][large]") {
-  prim_agrees_with_geometric(100000);
+TEST_CASE("mst: Prim and the geometric MST agree on 100,000 points", "[mst][large]") {
+  // 5·10⁹ distance evaluations for Prim: the callback is the plain
+  // expression so that it inlines (random points have no exact ties, so the
+  // edge sets agree although the weights may differ in the last bit).
+  std::mt19937_64 rng(7);
+  const auto p = random_points(rng, 100000, 10000.0);
+  const auto geo = euclidean_mst(p);
+  const auto prim = prim_mst(p.size(), [&](VertexId i, VertexId j) {
+    const double dx = p[i].x - p[j].x;
+    const double dy = p[i].y - p[j].y;
+    return std::sqrt(dx * dx + dy * dy);
+  });
+  REQUIRE(geo.edges.size() == p.size() - 1);
+  REQUIRE(prim.edges.size() == p.size() - 1);
+  // Compare as sets of (u, v): last-bit weight differences may reorder.
+  auto ends = [](const std::vector<Edge>& edges) {
+    std::vector<std::pair<VertexId, VertexId>> out;
+    for (const Edge& e : edges)
+      out.emplace_back(e.u, e.v);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  CHECK(ends(geo.edges) == ends(prim.edges));
+  CHECK(geo.weight == Approx(prim.weight).epsilon(1e-12));
 }
