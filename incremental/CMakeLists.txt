@@ -1,1 +1,6 @@
-# The mission state that absorbs changes (filled in by the incremental engine).
+# The live mission state that absorbs changes.
+add_library(uavroute_incremental STATIC
+  forest.cpp
+)
+target_include_directories(uavroute_incremental PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavroute_incremental PUBLIC uavroute_core PRIVATE uavroute_warnings)

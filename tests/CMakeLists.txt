@@ -12,8 +12,10 @@ add_executable(uavroute_tests
   core/mst_test.cpp
   core/tour_test.cpp
   core/routing_test.cpp
+  incremental/forest_test.cpp
 )
-target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_oracles Catch2::Catch2
+target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_oracles
+  Catch2::Catch2
   uavroute_warnings)
 target_compile_definitions(uavroute_tests PRIVATE
   UAVROUTE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
