@@ -205,6 +205,29 @@ Solution solve_alternating(const Problem& problem) {
   return s;
 }
 
+namespace {
+
+// One route per UAV that holds destinations in `forest` (vertices: UAVs
+// 0 .. m-1, destinations m .. m+n-1): its tree doubled and shortcut, i.e.
+// the preorder from the UAV, flown back home.
+std::vector<Route> routes_from_forest(const Problem& problem, const std::vector<Edge>& forest,
+                                      bool dubins) {
+  const std::size_t m = problem.uavs.size();
+  std::vector<Route> routes;
+  for (std::size_t u = 0; u < m; ++u) {
+    const Tour order = tree_preorder(m + problem.destinations.size(), forest, u);
+    if (order.size() <= 1) continue;  // no destinations: it does not fly
+    std::vector<std::size_t> seq;
+    for (std::size_t i = 1; i < order.size(); ++i)
+      seq.push_back(order[i] - m);
+    routes.push_back(
+        fly_free_headings(problem, u, std::move(seq), problem.uavs[u].home_pose().point(), dubins));
+  }
+  return routes;
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------------------
 // RAP(m): algorithm MVA.
 SpanningTree mva_forest(const std::vector<Point>& uavs, const std::vector<Point>& destinations) {
@@ -229,7 +252,6 @@ SpanningTree mva_forest(const std::vector<Point>& uavs, const std::vector<Point>
 Solution solve_mva(const Problem& problem) {
   validate(problem);
   require_some_uav(problem, "mva");
-  const std::size_t m = problem.uavs.size();
   std::vector<Point> starts;
   for (const Uav& u : problem.uavs)
     starts.push_back(u.pose.point());
@@ -237,16 +259,7 @@ Solution solve_mva(const Problem& problem) {
   const SpanningTree forest = mva_forest(starts, dests);
   Solution s;
   s.algorithm = "mva";
-  for (std::size_t u = 0; u < m; ++u) {
-    // Double the UAV's tree and shortcut: its preorder from the UAV.
-    const Tour order = tree_preorder(m + dests.size(), forest.edges, u);
-    if (order.size() <= 1) continue;  // no destinations: it does not fly
-    std::vector<std::size_t> seq;
-    for (std::size_t i = 1; i < order.size(); ++i)
-      seq.push_back(order[i] - m);
-    s.routes.push_back(
-        fly_free_headings(problem, u, std::move(seq), problem.uavs[u].home_pose().point(), true));
-  }
+  s.routes = routes_from_forest(problem, forest.edges, true);
   s.cost = sum_lengths(s.routes);
   s.lower_bound = forest.weight;
   return s;
@@ -335,15 +348,7 @@ Solution solve_ct(const Problem& problem) {
       weight += root_cost[v];
     }
   }
-  for (std::size_t u = 0; u < m; ++u) {
-    const Tour order = tree_preorder(m + n, forest, u);
-    if (order.size() <= 1) continue;
-    std::vector<std::size_t> seq;
-    for (std::size_t i = 1; i < order.size(); ++i)
-      seq.push_back(order[i] - m);
-    s.routes.push_back(
-        fly_free_headings(problem, u, std::move(seq), problem.uavs[u].home_pose().point(), false));
-  }
+  s.routes = routes_from_forest(problem, forest, false);
   s.cost = sum_lengths(s.routes);
   s.lower_bound = weight;
   return s;

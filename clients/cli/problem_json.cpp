@@ -76,20 +76,18 @@ Problem problem_from_json(const json& j) {
     }
     p.uavs.push_back(std::move(uav));
   }
-  const json& dests = array(j, "destinations");
-  for (std::size_t i = 0; i < dests.size(); ++i) {
-    const std::string w = "destinations[" + std::to_string(i) + "]";
-    only_fields(dests[i], w, {"id", "x", "y"});
-    p.destinations.push_back(
-        {text(dests[i], w, "id"), {number(dests[i], w, "x"), number(dests[i], w, "y")}});
-  }
-  const json& terms = array(j, "terminals");
-  for (std::size_t i = 0; i < terms.size(); ++i) {
-    const std::string w = "terminals[" + std::to_string(i) + "]";
-    only_fields(terms[i], w, {"id", "x", "y"});
-    p.terminals.push_back(
-        {text(terms[i], w, "id"), {number(terms[i], w, "x"), number(terms[i], w, "y")}});
-  }
+  // Destinations and terminals are both an id and a point.
+  auto points = [&](const char* key, auto& out) {
+    const json& items = array(j, key);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const std::string w = std::string(key) + "[" + std::to_string(i) + "]";
+      only_fields(items[i], w, {"id", "x", "y"});
+      out.push_back(
+          {text(items[i], w, "id"), {number(items[i], w, "x"), number(items[i], w, "y")}});
+    }
+  };
+  points("destinations", p.destinations);
+  points("terminals", p.terminals);
   if (j.contains("max_uavs")) {
     const json& v = j.at("max_uavs");
     if (!v.is_number_integer() || v.get<long long>() < 0) {
