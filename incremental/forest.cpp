@@ -1,8 +1,13 @@
 #include "incremental/forest.hpp"
 
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
 #include <algorithm>
 #include <deque>
 #include <limits>
+#include <numeric>
 
 #include "core/error.hpp"
 #include "core/geometry.hpp"
@@ -10,12 +15,83 @@
 namespace uavroute {
 
 namespace {
+
 constexpr Length kInf = std::numeric_limits<Length>::infinity();
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase>;
+using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
+
+}  // namespace
+
+// A triangulation keeps one vertex per location, so co-located points share
+// a group; the vertex's info is its group.
+struct IncrementalForest::Geometry {
+  Delaunay dt;
+  std::vector<std::vector<VertexId>> groups;
+  std::vector<std::size_t> free_groups;
+  std::vector<Delaunay::Vertex_handle> handle;  // per slot
+  std::vector<std::size_t> group;               // per slot
+
+  void add(VertexId slot, Point p) {
+    const std::size_t before = dt.number_of_vertices();
+    const Delaunay::Vertex_handle vh = dt.insert(Kernel::Point_2(p.x, p.y));
+    if (dt.number_of_vertices() > before) {
+      std::size_t g;
+      if (!free_groups.empty()) {
+        g = free_groups.back();
+        free_groups.pop_back();
+      } else {
+        g = groups.size();
+        groups.emplace_back();
+      }
+      vh->info() = g;
+    }
+    if (handle.size() <= slot) {
+      handle.resize(slot + 1);
+      group.resize(slot + 1);
+    }
+    handle[slot] = vh;
+    group[slot] = vh->info();
+    groups[vh->info()].push_back(slot);
+  }
+
+  void drop(VertexId slot) {
+    auto& members = groups[group[slot]];
+    members.erase(std::find(members.begin(), members.end(), slot));
+    if (members.empty()) {
+      free_groups.push_back(group[slot]);
+      dt.remove(handle[slot]);
+    }
+  }
+
+  // Every slot at the same location or at a Delaunay neighbour's.
+  template <typename F>
+  void for_each_candidate(VertexId slot, F&& f) const {
+    for (VertexId s : groups[group[slot]]) {
+      if (s != slot) f(s);
+    }
+    if (dt.dimension() < 1) return;
+    auto c = dt.incident_vertices(handle[slot]);
+    const auto start = c;
+    if (c == nullptr) return;
+    do {
+      if (!dt.is_infinite(c)) {
+        for (VertexId s : groups[c->info()])
+          f(s);
+      }
+    } while (++c != start);
+  }
+};
+
+IncrementalForest::IncrementalForest() : geo_(std::make_unique<Geometry>()) {
+  slots_.push_back(Slot{{0.0, 0.0}, false, true, kNoVertex, {}});  // the virtual root
+  mark_.push_back(0);
 }
 
-IncrementalForest::IncrementalForest() {
-  slots_.push_back(Slot{{0.0, 0.0}, false, true, {}});  // the virtual root
-}
+IncrementalForest::~IncrementalForest() = default;
+IncrementalForest::IncrementalForest(IncrementalForest&&) noexcept = default;
+IncrementalForest& IncrementalForest::operator=(IncrementalForest&&) noexcept = default;
 
 Length IncrementalForest::weight(VertexId a, VertexId b) const {
   if (a == kRoot || b == kRoot) {
@@ -23,7 +99,6 @@ Length IncrementalForest::weight(VertexId a, VertexId b) const {
     return slots_[other].uav ? 0.0 : kInf;
   }
   if (slots_[a].uav && slots_[b].uav) return kInf;
-  ++evaluations_;
   return distance(slots_[a].p, slots_[b].p);
 }
 
@@ -37,6 +112,8 @@ bool IncrementalForest::lighter(const Edge& a, const Edge& b) {
 void IncrementalForest::link(VertexId a, VertexId b) {
   slots_[a].adj.push_back(b);
   slots_[b].adj.push_back(a);
+  touched_.push_back(a);
+  touched_.push_back(b);
 }
 
 void IncrementalForest::unlink(VertexId a, VertexId b) {
@@ -47,6 +124,64 @@ void IncrementalForest::unlink(VertexId a, VertexId b) {
   };
   drop(slots_[a].adj, b);
   drop(slots_[b].adj, a);
+  touched_.push_back(a);
+  touched_.push_back(b);
+}
+
+VertexId IncrementalForest::owner(VertexId v) const {
+  while (v != kRoot && slots_[v].parent != kRoot)
+    v = slots_[v].parent;
+  return v;
+}
+
+void IncrementalForest::rehang(VertexId start, VertexId new_parent, VertexId top) {
+  VertexId cur = start;
+  VertexId up = new_parent;
+  for (;;) {
+    const VertexId next = slots_[cur].parent;
+    slots_[cur].parent = up;
+    if (cur == top) break;
+    up = cur;
+    cur = next;
+  }
+}
+
+void IncrementalForest::offer_edge(VertexId z, VertexId w) {
+  const Edge e = edge(z, w);
+  if (e.w == kInf) return;
+  // The cycle: z's and w's paths up to where they meet.
+  ++stamp_;
+  for (VertexId x = z; x != kNoVertex; x = slots_[x].parent)
+    mark_[x] = stamp_;
+  VertexId meet = w;
+  while (mark_[meet] != stamp_)
+    meet = slots_[meet].parent;
+  // The heaviest edge (x, parent x) on either side; root edges never qualify.
+  VertexId worst = kNoVertex;
+  bool worst_on_z_side = false;
+  Edge worst_edge{kNoVertex, kNoVertex, -kInf};
+  auto scan = [&](VertexId from, bool z_side) {
+    for (VertexId x = from; x != meet; x = slots_[x].parent) {
+      const Edge up = edge(x, slots_[x].parent);
+      if (up.u == kRoot) continue;
+      if (worst == kNoVertex || lighter(worst_edge, up)) {
+        worst = x;
+        worst_edge = up;
+        worst_on_z_side = z_side;
+      }
+    }
+  };
+  scan(z, true);
+  scan(w, false);
+  if (worst == kNoVertex || !lighter(e, worst_edge)) return;
+  unlink(worst, slots_[worst].parent);
+  link(z, w);
+  // The piece below `worst` now hangs through the new edge.
+  if (worst_on_z_side) {
+    rehang(z, w, worst);
+  } else {
+    rehang(w, z, worst);
+  }
 }
 
 VertexId IncrementalForest::insert(Point p, bool is_uav) {
@@ -54,69 +189,34 @@ VertexId IncrementalForest::insert(Point p, bool is_uav) {
   if (!is_uav && uavs_ == 0) {
     throw Error(Errc::infeasible, "uavs", "a destination needs at least one UAV to hang from");
   }
-  evaluations_ = 0;
+  touched_.clear();
   const VertexId z = slots_.size();
-  slots_.push_back(Slot{p, is_uav, true, {}});
-  // Edge pool: index 0 is "none" (infinitely heavy: not connected yet).
-  struct PoolEdge {
-    Edge e;
-    bool tree;  // an old tree edge (else an edge of z)
-    bool removed;
-  };
-  std::vector<PoolEdge> pool{{Edge{kNoVertex, kNoVertex, kInf}, false, false}};
-  auto heavier = [&](std::size_t a, std::size_t b) {  // the heavier pool edge of two
-    if (a == 0) return a;
-    if (b == 0) return b;
-    return lighter(pool[a].e, pool[b].e) ? b : a;
-  };
-  // cur[v]: the heaviest edge on v's present path to z (0: no path yet).
-  std::vector<std::size_t> cur(z, 0);
-  // Iterative post-order from the root over the old tree.
-  std::vector<std::pair<VertexId, VertexId>> stack{{kRoot, kNoVertex}};  // (vertex, parent)
-  std::vector<std::size_t> next_child(z, 0);
-  while (!stack.empty()) {
-    const auto [v, parent] = stack.back();
-    auto& k = next_child[v];
-    if (k == 0) {
-      // First visit: v starts joined to z by its own edge, if it has one.
-      const Length w = weight(z, v);
-      if (w < kInf) {
-        pool.push_back({make_edge(z, v, w), false, false});
-        cur[v] = pool.size() - 1;
-      }
+  slots_.push_back(Slot{p, is_uav, true, kNoVertex, {}});
+  mark_.push_back(0);
+  geo_->add(z, p);
+  std::vector<VertexId> cand;
+  geo_->for_each_candidate(z, [&](VertexId s) {
+    if (weight(z, s) < kInf) cand.push_back(s);
+  });
+  if (is_uav) {
+    slots_[z].parent = kRoot;
+    link(kRoot, z);
+  } else {
+    // Join by the lightest candidate; there is one, since a UAV exists and
+    // the triangulation connects every point.
+    auto best = std::min_element(cand.begin(), cand.end(), [&](VertexId a, VertexId b) {
+      return lighter(edge(z, a), edge(z, b));
+    });
+    if (best == cand.end()) {
+      throw Error(Errc::infeasible, "position", "the new vertex could not be connected");
     }
-    if (k < slots_[v].adj.size()) {
-      const VertexId c = slots_[v].adj[k++];
-      if (c != parent) stack.emplace_back(c, v);
-      continue;
-    }
-    stack.pop_back();
-    if (parent == kNoVertex) break;
-    // Merge v's subtree into its parent's through the tree edge (parent, v):
-    // the cycle is parent's path to z, the edge, and v's path to z.
-    pool.push_back(
-        {make_edge(parent, v, parent == kRoot ? 0.0 : distance(slots_[parent].p, slots_[v].p)),
-         true, false});
-    const std::size_t pv = pool.size() - 1;
-    const std::size_t side = heavier(pv, cur[v]);
-    const std::size_t worst = heavier(cur[parent], side);
-    if (worst == cur[parent]) {
-      // Parent's old path loses its heaviest edge: its path now runs via v.
-      if (worst != 0) pool[worst].removed = true;
-      cur[parent] = side;
-    } else {
-      pool[worst].removed = true;  // (parent, v) or v's heaviest: parent's path is unchanged
-    }
+    slots_[z].parent = *best;
+    link(z, *best);
+    std::iter_swap(cand.begin(), best);
+    cand.erase(cand.begin());
   }
-  if (cur[kRoot] == 0 && !is_uav) {
-    // Unreachable given the UAV check above; kept as a guard.
-    throw Error(Errc::infeasible, "position", "the new vertex could not be connected");
-  }
-  for (std::size_t i = 1; i < pool.size(); ++i) {
-    const PoolEdge& pe = pool[i];
-    if (pe.tree && pe.removed) unlink(pe.e.u, pe.e.v);
-    if (!pe.tree && !pe.removed) link(pe.e.u, pe.e.v);
-  }
+  for (VertexId w : cand)
+    offer_edge(z, w);
   (is_uav ? uavs_ : destinations_)++;
   return z;
 }
@@ -126,13 +226,18 @@ void IncrementalForest::remove(VertexId v) {
   if (slots_[v].uav && uavs_ == 1 && destinations_ > 0) {
     throw Error(Errc::infeasible, "uavs", "the last UAV cannot leave while destinations remain");
   }
-  evaluations_ = 0;
+  touched_.clear();
   const std::vector<VertexId> nbrs = slots_[v].adj;
   for (VertexId w : nbrs)
     unlink(v, w);
   slots_[v].alive = false;
+  geo_->drop(v);
   (slots_[v].uav ? uavs_ : destinations_)--;
-  if (nbrs.size() <= 1) return;  // a leaf: nothing to reconnect
+  const VertexId v_parent = slots_[v].parent;
+  if (nbrs.size() <= 1) {
+    // A leaf (only its parent), or a lone UAV: nothing hangs from it.
+    return;
+  }
   // Label the pieces by breadth-first searches taking turns, one vertex at
   // a time, until a single piece is still growing: that one is the largest
   // (or as large as any), and it is never walked to its end.
@@ -142,7 +247,6 @@ void IncrementalForest::remove(VertexId v) {
   for (std::size_t i = 0; i < d; ++i)
     frontier[i].emplace_back(nbrs[i], v);
   std::size_t growing = d;
-  std::size_t large = d;
   while (growing > 1) {
     for (std::size_t i = 0; i < d && growing > 1; ++i) {
       if (frontier[i].empty()) continue;
@@ -155,61 +259,79 @@ void IncrementalForest::remove(VertexId v) {
       if (frontier[i].empty()) --growing;
     }
   }
+  std::size_t large = d;
   for (std::size_t i = 0; i < d; ++i) {
     if (!frontier[i].empty()) large = i;
   }
-  // piece_of: the label of every vertex of a finished piece.
-  std::vector<std::size_t> piece_of(slots_.size(), d);  // d: the large piece (unlabelled)
-  std::vector<std::size_t> small;
+  // Labels of the finished pieces, in a sorted side table (marks say which
+  // slots have one); unmarked vertices belong to the large piece.
+  ++stamp_;
+  std::vector<std::pair<VertexId, std::size_t>> labelled;
   for (std::size_t i = 0; i < d; ++i) {
     if (i == large) continue;
-    small.push_back(i);
-    for (VertexId x : members[i])
-      piece_of[x] = i;
-  }
-  // Prim over pieces from the large one. key[x] is the lightest edge from x
-  // (in a small piece) to the tree grown so far. The root has no position;
-  // every UAV hangs from it, so it only ever joins through its own piece.
-  std::vector<Edge> key(slots_.size(), Edge{kNoVertex, kNoVertex, kInf});
-  auto offer = [&](VertexId x, VertexId y) {
-    if (x == kRoot || y == kRoot) return;
-    const Length w = weight(x, y);
-    if (w == kInf) return;
-    const Edge e = make_edge(x, y, w);
-    if (key[x].u == kNoVertex || lighter(e, key[x])) key[x] = e;
-  };
-  for (std::size_t i : small) {
     for (VertexId x : members[i]) {
-      for (VertexId y = 1; y < slots_.size(); ++y) {
-        if (slots_[y].alive && piece_of[y] == d) offer(x, y);
-      }
+      mark_[x] = stamp_;
+      labelled.emplace_back(x, i);
     }
   }
-  std::vector<char> joined(d + 1, 0);
-  joined[d] = 1;
-  for (std::size_t round = 0; round < small.size(); ++round) {
-    std::size_t best_piece = d;
-    Edge best{kNoVertex, kNoVertex, kInf};
-    for (std::size_t i : small) {
-      if (joined[i]) continue;
-      for (VertexId x : members[i]) {
-        if (key[x].u != kNoVertex && (best.u == kNoVertex || lighter(key[x], best))) {
-          best = key[x];
-          best_piece = i;
-        }
-      }
-    }
-    if (best_piece == d) {
-      throw Error(Errc::infeasible, "vertex", "the pieces left behind cannot be reconnected");
-    }
-    joined[best_piece] = 1;
-    link(best.u, best.v);
-    for (std::size_t i : small) {
-      if (joined[i]) continue;
-      for (VertexId x : members[i]) {
-        for (VertexId y : members[best_piece])
-          offer(x, y);
-      }
+  std::sort(labelled.begin(), labelled.end());
+  auto label_of = [&](VertexId x) -> std::size_t {
+    if (mark_[x] != stamp_) return large;
+    return std::lower_bound(labelled.begin(), labelled.end(), std::make_pair(x, std::size_t{0}))
+        ->second;
+  };
+  // Candidate edges between pieces: Delaunay neighbours of labelled vertices.
+  std::vector<Edge> cand;
+  for (const auto& [x, lx] : labelled) {
+    if (x == kRoot) continue;
+    geo_->for_each_candidate(x, [&](VertexId y) {
+      if (!slots_[y].alive || label_of(y) == lx) return;
+      const Edge e = edge(x, y);
+      if (e.w < kInf) cand.push_back(e);
+    });
+  }
+  std::sort(cand.begin(), cand.end(), lighter);
+  std::vector<std::size_t> uf(d);
+  std::iota(uf.begin(), uf.end(), std::size_t{0});
+  auto find = [&](std::size_t a) {
+    while (uf[a] != a)
+      a = uf[a] = uf[uf[a]];
+    return a;
+  };
+  std::vector<Edge> chosen;
+  for (const Edge& e : cand) {
+    const std::size_t a = find(label_of(e.u));
+    const std::size_t b = find(label_of(e.v));
+    if (a == b) continue;
+    uf[a] = b;
+    chosen.push_back(e);
+    if (chosen.size() == d - 1) break;
+  }
+  if (chosen.size() != d - 1) {
+    throw Error(Errc::infeasible, "vertex", "the pieces left behind cannot be reconnected");
+  }
+  for (const Edge& e : chosen)
+    link(e.u, e.v);
+  // Re-hang every piece from the root's side. The root's piece is the one
+  // holding v's parent; the others were hanging from v, their tops being
+  // v's children.
+  const std::size_t root_piece = label_of(v_parent == kNoVertex ? kRoot : v_parent);
+  std::vector<VertexId> top(d, kNoVertex);
+  for (std::size_t i = 0; i < d; ++i) {
+    if (nbrs[i] != v_parent) top[i] = nbrs[i];
+  }
+  std::vector<char> hung(d, 0);
+  hung[root_piece] = 1;
+  for (std::size_t round = 0; round + 1 < d; ++round) {
+    for (const Edge& e : chosen) {
+      const std::size_t a = label_of(e.u);
+      const std::size_t b = label_of(e.v);
+      if (hung[a] == hung[b]) continue;
+      const VertexId from = hung[a] ? e.u : e.v;  // already hanging from the root
+      const VertexId to = hung[a] ? e.v : e.u;
+      const std::size_t piece = hung[a] ? b : a;
+      rehang(to, from, top[piece]);
+      hung[piece] = 1;
     }
   }
 }

@@ -6,22 +6,29 @@
 // per UAV — algorithm MVA's allocation — and its weight W bounds every
 // route plan from below.
 //
-// - insert: Chin & Houck (1978). The new tree is the MST of the old tree
-//   plus the new vertex's edges. Start from the star of the new vertex's
-//   edges and add the old tree's edges in post-order; each closes one cycle
-//   made of the two endpoints' paths to the new vertex, whose heaviest edges
-//   a post-order pass carries upwards, so dropping the heaviest costs O(1).
-//   O(n) time (n distances, computed on the fly), O(n) memory.
-// - remove: the pieces left by a vertex of degree d keep their edges (an
-//   MST edge stays the lightest across its cut when vertices go); they are
-//   labelled by breadth-first searches run in turn, stopping when one piece
-//   is left (the largest, never walked), then reconnected by a Prim over
-//   pieces starting from it. A leaf costs O(1); otherwise about
-//   n × (size of the smaller pieces) distances.
+// Geometry makes both updates local. The Euclidean MST lies inside the
+// Delaunay triangulation (each of its edges is a Gabriel edge), so a
+// dynamic Delaunay triangulation (CGAL) of the live points names the only
+// candidate edges:
+// - insert z: the new tree is the MST of the old tree plus z's edges (Chin
+//   & Houck), and of those only z's Delaunay neighbours can be in it. Join z
+//   by its lightest candidate, then add the others one by one, each time
+//   dropping the heaviest edge of the cycle it closes (found by walking
+//   parent pointers to the meeting point). O(k · depth) for k ≈ 6
+//   candidates.
+// - remove v of degree d: the pieces keep their edges (an MST edge stays the
+//   lightest across its cut when vertices go). They are labelled by
+//   breadth-first searches taking turns, stopping when one piece is left
+//   (the largest, never walked); the reconnecting edges are the lightest
+//   Delaunay edges between pieces, all of which touch a labelled vertex:
+//   Kruskal over those. A leaf costs O(1); otherwise about
+//   6 × (size of the smaller pieces) plus the re-hanging walks.
 // Ties are broken by (weight, smaller id, larger id); root edges are always
-// the lightest. No n×n matrix exists anywhere.
+// the lightest. Parent pointers (towards the root) are kept so that cycles
+// are found without search. No n×n matrix exists anywhere.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/mst.hpp"
@@ -35,6 +42,9 @@ class IncrementalForest {
   static constexpr VertexId kRoot = 0;
 
   IncrementalForest();
+  ~IncrementalForest();
+  IncrementalForest(IncrementalForest&&) noexcept;
+  IncrementalForest& operator=(IncrementalForest&&) noexcept;
 
   /// Adds a UAV or a destination at p and updates the tree; returns its id.
   /// A destination needs at least one UAV (Error infeasible otherwise).
@@ -48,32 +58,50 @@ class IncrementalForest {
   Point position(VertexId v) const { return slots_[v].p; }
   std::size_t uav_count() const { return uavs_; }
   std::size_t destination_count() const { return destinations_; }
+  std::size_t slot_count() const { return slots_.size(); }
   /// Tree neighbours (the root appears among a UAV's).
   const std::vector<VertexId>& neighbours(VertexId v) const { return slots_[v].adj; }
+  /// The parent towards the root (kRoot for a UAV, kNoVertex for the root).
+  VertexId parent(VertexId v) const { return slots_[v].parent; }
+  /// The UAV whose tree holds v (v itself for a UAV).
+  VertexId owner(VertexId v) const;
 
   /// The forest's edges (root edges excluded), sorted by edge_less, and W.
   SpanningTree forest() const;
-  /// Distance evaluations made by the last insert or remove (for benchmarks).
-  std::size_t last_cost_evaluations() const { return evaluations_; }
+  /// Vertices whose tree edges changed in the last insert or remove.
+  const std::vector<VertexId>& last_touched() const { return touched_; }
 
  private:
   struct Slot {
     Point p;
     bool uav = false;
     bool alive = false;
+    VertexId parent = kNoVertex;
     std::vector<VertexId> adj;
   };
+  struct Geometry;  // the Delaunay triangulation and co-located groups (CGAL)
+
   // +infinity for pairs that are not edges (root–destination, UAV–UAV).
   Length weight(VertexId a, VertexId b) const;
+  Edge edge(VertexId a, VertexId b) const { return make_edge(a, b, weight(a, b)); }
   // edge_less with root edges first.
   static bool lighter(const Edge& a, const Edge& b);
   void link(VertexId a, VertexId b);
   void unlink(VertexId a, VertexId b);
+  // Makes `start` hang from `new_parent`, reversing parent pointers from
+  // start up to `top` (the old top of start's piece).
+  void rehang(VertexId start, VertexId new_parent, VertexId top);
+  // Adds edge (z, w) if it is lighter than the heaviest on the cycle it
+  // closes, dropping that one.
+  void offer_edge(VertexId z, VertexId w);
 
   std::vector<Slot> slots_;
+  std::unique_ptr<Geometry> geo_;
   std::size_t uavs_ = 0;
   std::size_t destinations_ = 0;
-  mutable std::size_t evaluations_ = 0;
+  std::vector<VertexId> touched_;
+  std::vector<std::uint32_t> mark_;
+  std::uint32_t stamp_ = 0;
 };
 
 }  // namespace uavroute
