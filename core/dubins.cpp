@@ -532,6 +532,11 @@ DubinsPath dubins_to_point(const Pose& from, Point to, double radius) {
   require_finite(from, "from");
   require_finite(to, "to");
   const double r = radius;
+  // A target within rounding of the start is the start: flying a full loop
+  // to reach it would be an artefact of the last bits of the coordinates.
+  if (distance(from.point(), to) <= 1e-12 * (r + std::fabs(from.x) + std::fabs(from.y))) {
+    return DubinsPathAccess::make(from, r, DubinsWord::LS, {0.0, 0.0, 0.0});
+  }
   const double sh = std::sin(from.heading);
   const double ch = std::cos(from.heading);
   // Centres of the left and right turning circles at the start.

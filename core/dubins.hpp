@@ -98,7 +98,9 @@ DubinsPath dubins_word_path(const Pose& from, const Pose& to, double radius, Dub
 
 /// The shortest path from a pose to a point with a free arrival heading
 /// (algorithm S of the routing chapter, completed with CC paths for points
-/// inside a turning circle). Its end() heading is the arrival heading.
+/// inside a turning circle). Its end() heading is the arrival heading. A
+/// target within 1e-12 × (r + |x| + |y|) of the start counts as the start
+/// (length 0): closer than rounding, a loop to it would be an artefact.
 DubinsPath dubins_to_point(const Pose& from, Point to, double radius);
 
 }  // namespace uavroute

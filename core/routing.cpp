@@ -101,7 +101,7 @@ Route fly_free_headings(const Problem& problem, std::size_t uav, std::vector<std
       const DubinsPath path = dubins_to_point(pose, target, u.turn_radius);
       leg.word = path.word();
       leg.length = path.length();
-      pose = path.end();
+      pose = {target.x, target.y, path.end().heading};  // the end, without rounding
     } else {
       leg.word = DubinsWord::S;
       leg.length = distance(pose.point(), target);

@@ -110,6 +110,7 @@ bool IncrementalForest::lighter(const Edge& a, const Edge& b) {
 }
 
 void IncrementalForest::link(VertexId a, VertexId b) {
+  if (a != kRoot && b != kRoot) weight_ += distance(slots_[a].p, slots_[b].p);
   slots_[a].adj.push_back(b);
   slots_[b].adj.push_back(a);
   touched_.push_back(a);
@@ -124,6 +125,7 @@ void IncrementalForest::unlink(VertexId a, VertexId b) {
   };
   drop(slots_[a].adj, b);
   drop(slots_[b].adj, a);
+  if (a != kRoot && b != kRoot) weight_ -= distance(slots_[a].p, slots_[b].p);
   touched_.push_back(a);
   touched_.push_back(b);
 }

@@ -68,6 +68,8 @@ class IncrementalForest {
 
   /// The forest's edges (root edges excluded), sorted by edge_less, and W.
   SpanningTree forest() const;
+  /// W, kept up to date by every change (O(1)).
+  Length weight() const { return weight_; }
   /// Vertices whose tree edges changed in the last insert or remove.
   const std::vector<VertexId>& last_touched() const { return touched_; }
 
@@ -99,6 +101,7 @@ class IncrementalForest {
   std::unique_ptr<Geometry> geo_;
   std::size_t uavs_ = 0;
   std::size_t destinations_ = 0;
+  Length weight_ = 0.0;
   std::vector<VertexId> touched_;
   std::vector<std::uint32_t> mark_;
   std::uint32_t stamp_ = 0;

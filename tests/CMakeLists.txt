@@ -13,6 +13,7 @@ add_executable(uavroute_tests
   core/tour_test.cpp
   core/routing_test.cpp
   incremental/forest_test.cpp
+  incremental/mission_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_oracles
   Catch2::Catch2

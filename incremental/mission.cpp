@@ -1,0 +1,429 @@
+#include "incremental/mission.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/error.hpp"
+#include "core/geometry.hpp"
+#include "core/tour.hpp"
+
+namespace uavroute {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+void require_unique(const std::vector<std::string>& ids, const char* list) {
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (!seen.insert(ids[i]).second) {
+      throw Error(Errc::duplicate_id, std::string(list) + "[" + std::to_string(i) + "]",
+                  "'" + ids[i] + "' is listed twice");
+    }
+  }
+}
+
+// One leg by algorithm S (or straight without a turning constraint).
+MissionLeg fly(Pose& pose, Point target, double radius, const std::string& to) {
+  MissionLeg leg;
+  leg.to = to;
+  if (radius > 0.0) {
+    const DubinsPath path = dubins_to_point(pose, target, radius);
+    leg.word = path.word();
+    leg.length = path.length();
+    // The path ends at the target up to rounding; snap to it, so that a
+    // route resumed from a stored position flies exactly as the full chain.
+    pose = {target.x, target.y, path.end().heading};
+  } else {
+    leg.length = distance(pose.point(), target);
+    if (leg.length > 0.0) pose.heading = mod2pi(std::atan2(target.y - pose.y, target.x - pose.x));
+    pose.x = target.x;
+    pose.y = target.y;
+  }
+  leg.arrival_heading = pose.heading;
+  return leg;
+}
+
+}  // namespace
+
+void Mission::require_new_id(const std::string& id, const std::string& field,
+                             const std::vector<std::string>& batch) const {
+  if (id.empty()) throw Error(Errc::invalid_argument, field, "must not be empty");
+  if (id == "home") throw Error(Errc::invalid_argument, field, "'home' is reserved");
+  if (uav_by_id_.count(id) || dest_by_id_.count(id) ||
+      std::find(batch.begin(), batch.end(), id) != batch.end()) {
+    throw Error(Errc::duplicate_id, field, "'" + id + "' is already used in this mission");
+  }
+}
+
+Mission::UavState& Mission::uav_state(const std::string& id, const std::string& field) {
+  const auto it = uav_by_id_.find(id);
+  if (it == uav_by_id_.end()) throw Error(Errc::unknown_id, field, "no UAV '" + id + "'");
+  return it->second;
+}
+
+void Mission::collect_touched(std::vector<VertexId>& owners) const {
+  for (VertexId v : forest_.last_touched()) {
+    if (v != IncrementalForest::kRoot && forest_.alive(v)) owners.push_back(forest_.owner(v));
+  }
+}
+
+void Mission::refresh_uav(UavState& u, bool pose_changed) {
+  // The new sequence: the preorder of the UAV's tree, children in vertex
+  // order (as core's tree_preorder, so that verify sees the same routes).
+  std::vector<VertexId> seq;
+  std::vector<std::pair<VertexId, VertexId>> stack{{u.vertex, IncrementalForest::kRoot}};
+  std::vector<VertexId> kids;
+  while (!stack.empty()) {
+    const auto [v, from] = stack.back();
+    stack.pop_back();
+    if (v != u.vertex) seq.push_back(v);
+    kids.clear();
+    for (VertexId w : forest_.neighbours(v)) {
+      if (w != from && w != IncrementalForest::kRoot) kids.push_back(w);
+    }
+    std::sort(kids.begin(), kids.end(), std::greater<>());  // smallest popped first
+    for (VertexId w : kids)
+      stack.emplace_back(w, v);
+  }
+  // Legs before the first changed position stay; the rest are flown again.
+  std::size_t from = 0;
+  if (!pose_changed) {
+    while (from < seq.size() && from < u.sequence.size() && seq[from] == u.sequence[from])
+      ++from;
+  }
+  u.legs.resize(std::min(from, u.legs.size()));
+  u.sequence = std::move(seq);
+  Pose pose = u.uav.pose;
+  if (from > 0) {
+    const Point at = forest_.position(u.sequence[from - 1]);
+    pose = {at.x, at.y, u.legs[from - 1].arrival_heading};
+  }
+  for (std::size_t i = from; i < u.sequence.size(); ++i) {
+    const VertexId v = u.sequence[i];
+    u.legs.push_back(fly(pose, forest_.position(v), u.uav.turn_radius, id_of_vertex_[v]));
+  }
+  u.legs.push_back(fly(pose, u.uav.home_pose().point(), u.uav.turn_radius, "home"));
+  u.length = 0.0;
+  for (const MissionLeg& l : u.legs)
+    u.length += l.length;
+}
+
+std::vector<std::string> Mission::refresh(std::vector<VertexId> owners, bool) {
+  std::sort(owners.begin(), owners.end());
+  owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
+  std::vector<std::string> changed;
+  for (VertexId o : owners) {
+    if (!forest_.alive(o) || !forest_.is_uav(o)) continue;
+    UavState& u = uav_by_id_.at(id_of_vertex_[o]);
+    const std::vector<VertexId> old_seq = u.sequence;
+    const Length old_len = u.length;
+    refresh_uav(u, false);
+    if (u.sequence != old_seq || u.length != old_len) changed.push_back(u.uav.id);
+  }
+  return changed;
+}
+
+ChangeResult Mission::commit(std::vector<std::string> changed) {
+  std::sort(changed.begin(), changed.end());
+  changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+  return {++version_, std::move(changed)};
+}
+
+ChangeResult Mission::add_destinations(const std::vector<Destination>& destinations) {
+  std::vector<std::string> batch;
+  for (std::size_t i = 0; i < destinations.size(); ++i) {
+    const std::string f = "destinations[" + std::to_string(i) + "]";
+    require_new_id(destinations[i].id, f + ".id", batch);
+    require_finite(destinations[i].at, f.c_str());
+    batch.push_back(destinations[i].id);
+  }
+  if (!destinations.empty() && uav_order_.empty()) {
+    throw Error(Errc::infeasible, "destinations", "a mission needs a UAV before destinations");
+  }
+  std::vector<VertexId> owners;
+  for (const Destination& d : destinations) {
+    const VertexId v = forest_.insert(d.at, false);
+    if (id_of_vertex_.size() <= v) id_of_vertex_.resize(v + 1);
+    id_of_vertex_[v] = d.id;
+    dest_by_id_.emplace(d.id, DestState{d, v});
+    collect_touched(owners);
+  }
+  return commit(refresh(std::move(owners), false));
+}
+
+ChangeResult Mission::remove_destinations(const std::vector<std::string>& ids) {
+  require_unique(ids, "ids");
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (!dest_by_id_.count(ids[i])) {
+      throw Error(Errc::unknown_id, "ids[" + std::to_string(i) + "]",
+                  "no destination '" + ids[i] + "'");
+    }
+  }
+  std::vector<VertexId> owners;
+  for (const std::string& id : ids) {
+    const VertexId v = dest_by_id_.at(id).vertex;
+    owners.push_back(forest_.owner(v));
+    forest_.remove(v);
+    dest_by_id_.erase(id);
+    collect_touched(owners);
+  }
+  return commit(refresh(std::move(owners), false));
+}
+
+ChangeResult Mission::add_uav(const Uav& uav) {
+  require_new_id(uav.id, "uav.id", {});
+  require_finite(uav.pose, "uav");
+  if (uav.home) require_finite(*uav.home, "uav.home");
+  if (!std::isfinite(uav.turn_radius) || uav.turn_radius < 0.0) {
+    throw Error(Errc::bad_radius, "uav.turn_radius", "must be finite and >= 0");
+  }
+  const VertexId v = forest_.insert(uav.pose.point(), true);
+  if (id_of_vertex_.size() <= v) id_of_vertex_.resize(v + 1);
+  id_of_vertex_[v] = uav.id;
+  UavState state{uav, v, uav.pose.point(), {}, {}, 0.0};
+  if (!state.uav.home) state.uav.home = uav.pose;  // home is the pose at creation
+  uav_by_id_.emplace(uav.id, std::move(state));
+  uav_order_.push_back(uav.id);
+  std::vector<VertexId> owners{v};
+  collect_touched(owners);
+  auto changed = refresh(std::move(owners), false);
+  changed.push_back(uav.id);  // a new UAV always has a (possibly empty) new route
+  return commit(std::move(changed));
+}
+
+ChangeResult Mission::remove_uav(const std::string& id) {
+  UavState& u = uav_state(id, "uav");
+  if (uav_order_.size() == 1 && !dest_by_id_.empty()) {
+    throw Error(Errc::infeasible, "uav",
+                "the last UAV cannot leave while destinations remain; remove them first");
+  }
+  forest_.remove(u.vertex);
+  uav_by_id_.erase(id);
+  uav_order_.erase(std::find(uav_order_.begin(), uav_order_.end(), id));
+  std::vector<VertexId> owners;
+  collect_touched(owners);
+  auto changed = refresh(std::move(owners), false);
+  changed.push_back(id);
+  return commit(std::move(changed));
+}
+
+ChangeResult Mission::update_uav(const std::string& id, const Pose& pose,
+                                 const std::vector<std::string>& visited) {
+  uav_state(id, "uav.id");
+  require_finite(pose, "uav");
+  require_unique(visited, "visited");
+  for (std::size_t i = 0; i < visited.size(); ++i) {
+    if (!dest_by_id_.count(visited[i])) {
+      throw Error(Errc::unknown_id, "visited[" + std::to_string(i) + "]",
+                  "no destination '" + visited[i] + "'");
+    }
+  }
+  std::vector<VertexId> owners;
+  for (const std::string& d : visited) {
+    const VertexId v = dest_by_id_.at(d).vertex;
+    owners.push_back(forest_.owner(v));
+    forest_.remove(v);
+    dest_by_id_.erase(d);
+    collect_touched(owners);
+  }
+  UavState& u = uav_by_id_.at(id);
+  u.uav.pose = pose;
+  if (distance(pose.point(), u.anchor) >= options_.coalesce_distance) {
+    // Moved far: the forest re-hangs it (insert first, so a last UAV never
+    // leaves its destinations without a tree).
+    const VertexId fresh = forest_.insert(pose.point(), true);
+    collect_touched(owners);
+    forest_.remove(u.vertex);
+    collect_touched(owners);
+    if (id_of_vertex_.size() <= fresh) id_of_vertex_.resize(fresh + 1);
+    id_of_vertex_[fresh] = id;
+    u.vertex = fresh;
+    u.anchor = pose.point();
+  }
+  auto changed = refresh(std::move(owners), false);
+  // Its first leg starts from the new pose, and every later heading with it.
+  refresh_uav(u, true);
+  changed.push_back(id);
+  return commit(std::move(changed));
+}
+
+ChangeResult Mission::set_home(const std::string& id, const Pose& home) {
+  UavState& u = uav_state(id, "uav.id");
+  require_finite(home, "home");
+  u.uav.home = home;
+  refresh_uav(u, false);  // only the last leg changes
+  return commit({id});
+}
+
+std::vector<MissionRoute> Mission::routes(const std::vector<std::string>& uavs) const {
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    if (!uav_by_id_.count(uavs[i])) {
+      throw Error(Errc::unknown_id, "uavs[" + std::to_string(i) + "]", "no UAV '" + uavs[i] + "'");
+    }
+  }
+  std::vector<MissionRoute> out;
+  for (const std::string& id : uav_order_) {
+    if (!uavs.empty() && std::find(uavs.begin(), uavs.end(), id) == uavs.end()) continue;
+    const UavState& u = uav_by_id_.at(id);
+    MissionRoute r;
+    r.uav = id;
+    for (VertexId v : u.sequence)
+      r.sequence.push_back(id_of_vertex_[v]);
+    r.legs = u.legs;
+    r.length = u.length;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+Length Mission::cost() const {
+  Length total = 0.0;
+  for (const auto& [id, u] : uav_by_id_)
+    total += u.length;
+  return total;
+}
+
+Length Mission::lower_bound() const {
+  // Every route from the latest pose is at least the route from the anchor
+  // minus the distance between them (triangle inequality), and the forest
+  // over anchors bounds those.
+  Length slack = 0.0;
+  for (const auto& [id, u] : uav_by_id_)
+    slack += distance(u.uav.pose.point(), u.anchor);
+  return std::max(0.0, forest_.weight() - slack);
+}
+
+Problem Mission::problem() const {
+  Problem p;
+  for (const std::string& id : uav_order_)
+    p.uavs.push_back(uav_by_id_.at(id).uav);
+  std::vector<std::pair<VertexId, const Destination*>> ds;
+  for (const auto& [id, d] : dest_by_id_)
+    ds.emplace_back(d.vertex, &d.dest);
+  std::sort(ds.begin(), ds.end());
+  for (const auto& [v, d] : ds)
+    p.destinations.push_back(*d);
+  return p;
+}
+
+VerifyReport Mission::verify() {
+  VerifyReport r;
+  auto t0 = Clock::now();
+  const SpanningTree mine = forest_.forest();
+  r.incremental_weight = forest_.weight();
+  r.served_cost = cost();
+  r.incremental_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  // From scratch with core: vertices numbered as the forest numbers them
+  // (root 0, then slots), Delaunay edges of the live points, the root's
+  // zero edges to UAVs, no UAV–UAV edges; Kruskal with the same total order.
+  const std::size_t n = forest_.slot_count();
+  std::vector<VertexId> live;
+  std::vector<Point> pts;
+  for (VertexId v = 1; v < n; ++v) {
+    if (forest_.alive(v)) live.push_back(v), pts.push_back(forest_.position(v));
+  }
+  std::vector<Edge> edges;
+  for (const Edge& e : delaunay_edges(pts)) {
+    const VertexId a = live[e.u];
+    const VertexId b = live[e.v];
+    if (forest_.is_uav(a) && forest_.is_uav(b)) continue;
+    edges.push_back(make_edge(a, b, e.w));
+  }
+  for (VertexId v : live) {
+    if (forest_.is_uav(v)) edges.push_back(Edge{IncrementalForest::kRoot, v, 0.0});
+  }
+  const SpanningTree full = kruskal_mst(n, std::move(edges));
+  std::vector<Edge> rebuilt;
+  for (const Edge& e : full.edges) {
+    if (e.u != IncrementalForest::kRoot) rebuilt.push_back(e);
+  }
+  Length rebuilt_weight = 0.0;
+  for (const Edge& e : rebuilt)
+    rebuilt_weight += e.w;
+  r.rebuilt_weight = rebuilt_weight;
+  r.edges_match = rebuilt.size() == mine.edges.size();
+  for (std::size_t i = 0; r.edges_match && i < rebuilt.size(); ++i) {
+    r.edges_match = rebuilt[i].u == mine.edges[i].u && rebuilt[i].v == mine.edges[i].v;
+  }
+  r.weight_match = std::fabs(rebuilt_weight - r.incremental_weight) <=
+                   1e-9 * std::max(1.0, std::fabs(rebuilt_weight));
+  // MVA routes on the rebuilt forest: preorder per UAV, algorithm S legs.
+  r.mva_cost = 0.0;
+  r.allocation_match = true;
+  for (const std::string& id : uav_order_) {
+    const UavState& u = uav_by_id_.at(id);
+    const Tour order = tree_preorder(n, rebuilt, u.vertex);
+    Pose pose = u.uav.pose;
+    Length mva = 0.0;
+    for (std::size_t i = 1; i < order.size(); ++i) {
+      mva += fly(pose, forest_.position(order[i]), u.uav.turn_radius, "").length;
+      if (forest_.owner(order[i]) != u.vertex) r.allocation_match = false;
+    }
+    mva += fly(pose, u.uav.home_pose().point(), u.uav.turn_radius, "").length;
+    r.mva_cost += mva;
+    if (u.length > mva + 1e-9 * std::max(1.0, mva)) {
+      r.detail += "route of " + id + " is " + std::to_string(u.length) + ", MVA's " +
+                  std::to_string(mva) + "; ";
+    }
+  }
+  r.rebuild_ms = ms_since(t0);
+  r.served_within_mva = r.served_cost <= r.mva_cost + 1e-9 * std::max(1.0, r.mva_cost);
+  std::map<VertexId, int> seen;
+  for (const auto& [id, u] : uav_by_id_) {
+    for (VertexId v : u.sequence)
+      ++seen[v];
+  }
+  r.destinations_once = seen.size() == dest_by_id_.size();
+  for (const auto& [id, d] : dest_by_id_)
+    r.destinations_once = r.destinations_once && seen[d.vertex] == 1;
+  r.ok = r.edges_match && r.weight_match && r.allocation_match && r.served_within_mva &&
+         r.destinations_once;
+  if (!r.ok) {
+    r.detail += std::string(r.edges_match ? "" : "edges differ; ") +
+                (r.weight_match ? "" : "weights differ; ") +
+                (r.allocation_match ? "" : "allocation differs; ") +
+                (r.served_within_mva ? "" : "served cost above MVA; ") +
+                (r.destinations_once ? "" : "a destination is not in exactly one route; ");
+    rebuild_from_scratch();
+    r.replaced = true;
+  }
+  return r;
+}
+
+void Mission::rebuild_from_scratch() {
+  IncrementalForest fresh;
+  std::vector<std::string> ids;
+  id_of_vertex_.clear();
+  auto name = [&](VertexId v, const std::string& id) {
+    if (id_of_vertex_.size() <= v) id_of_vertex_.resize(v + 1);
+    id_of_vertex_[v] = id;
+  };
+  for (const std::string& id : uav_order_) {
+    UavState& u = uav_by_id_.at(id);
+    u.vertex = fresh.insert(u.anchor, true);
+    name(u.vertex, id);
+  }
+  const Problem p = problem();  // destinations in their old vertex order
+  for (const Destination& d : p.destinations) {
+    DestState& s = dest_by_id_.at(d.id);
+    s.vertex = fresh.insert(d.at, false);
+    name(s.vertex, d.id);
+  }
+  forest_ = std::move(fresh);
+  for (const std::string& id : uav_order_) {
+    UavState& u = uav_by_id_.at(id);
+    u.sequence.clear();
+    u.legs.clear();
+    refresh_uav(u, true);
+  }
+}
+
+}  // namespace uavroute

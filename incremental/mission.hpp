@@ -1,0 +1,139 @@
+// Mission: the live state of one mission, changed one request at a time.
+//
+// It holds UAVs (id, pose, turning radius, home) and destinations (id,
+// point), the MVA spanning forest over them (IncrementalForest), and each
+// UAV's route: the preorder of its tree, flown by algorithm S (free arrival
+// headings) from its latest pose and back home. Every change
+// - is validated completely before anything moves, so a change that fails
+//   throws Error (naming the field) and leaves the state and version as
+//   they were;
+// - updates the forest locally, recomputes only the routes of UAVs whose
+//   trees changed, and in those only the legs from the first changed
+//   position on (a leg's start heading is the previous leg's arrival);
+// - returns the new version (monotonic) and the UAVs whose routes changed.
+// Small pose updates (under Options::coalesce_distance from the position
+// the forest holds, the UAV's "anchor") change the first legs only; the
+// reported lower bound stays valid by subtracting those displacements.
+//
+// verify() rebuilds the forest from scratch with core (Delaunay + Kruskal,
+// same tie-break order) and the MVA routes on it, and compares; on a
+// mismatch the rebuilt state replaces the incremental one.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/problem.hpp"
+#include "incremental/forest.hpp"
+
+namespace uavroute {
+
+struct MissionLeg {
+  std::string to;  // a destination id, or "home"
+  DubinsWord word = DubinsWord::S;
+  Length length = 0.0;
+  Angle arrival_heading = 0.0;
+};
+
+struct MissionRoute {
+  std::string uav;
+  std::vector<std::string> sequence;
+  std::vector<MissionLeg> legs;
+  Length length = 0.0;
+};
+
+struct ChangeResult {
+  std::uint64_t version = 0;
+  std::vector<std::string> changed_uavs;  // sorted; includes removed UAVs
+};
+
+struct VerifyReport {
+  bool ok = false;
+  bool edges_match = false;
+  bool weight_match = false;
+  bool allocation_match = false;
+  bool served_within_mva = false;  // served cost ≤ MVA cost on the same state
+  bool destinations_once = false;
+  Length incremental_weight = 0.0;
+  Length rebuilt_weight = 0.0;
+  Length served_cost = 0.0;
+  Length mva_cost = 0.0;
+  double incremental_ms = 0.0;  // reading the incremental state's cost and weight
+  double rebuild_ms = 0.0;      // the from-scratch forest and routes
+  bool replaced = false;        // the rebuilt state replaced the incremental one
+  std::string detail;           // what differed, when something did
+};
+
+class Mission {
+ public:
+  struct Options {
+    double coalesce_distance = 1.0;  // metres; pose updates closer than this keep the forest
+  };
+
+  Mission() = default;
+  explicit Mission(Options options) : options_(options) {}
+
+  ChangeResult add_destinations(const std::vector<Destination>& destinations);
+  ChangeResult remove_destinations(const std::vector<std::string>& ids);
+  ChangeResult add_uav(const Uav& uav);
+  ChangeResult remove_uav(const std::string& id);
+  /// A UAV's new pose and the destinations it reports visited (they leave).
+  ChangeResult update_uav(const std::string& id, const Pose& pose,
+                          const std::vector<std::string>& visited = {});
+  ChangeResult set_home(const std::string& id, const Pose& home);
+
+  std::uint64_t version() const { return version_; }
+  std::size_t uav_count() const { return uav_order_.size(); }
+  std::size_t destination_count() const { return dest_by_id_.size(); }
+  bool has_uav(const std::string& id) const { return uav_by_id_.count(id) != 0; }
+  bool has_destination(const std::string& id) const { return dest_by_id_.count(id) != 0; }
+
+  /// Routes of the given UAVs (all when empty), in UAV insertion order.
+  /// Unknown ids are an Error naming the field `uavs[i]`.
+  std::vector<MissionRoute> routes(const std::vector<std::string>& uavs = {}) const;
+  Length cost() const;
+  /// A certified lower bound on the optimal total length for this state.
+  Length lower_bound() const;
+  /// The current problem (UAV poses and homes, destinations), e.g. to store.
+  Problem problem() const;
+
+  VerifyReport verify();
+
+ private:
+  struct UavState {
+    Uav uav;  // id, latest pose, radius, home
+    VertexId vertex;
+    Point anchor;                    // where the forest holds it
+    std::vector<VertexId> sequence;  // destination vertices in flying order
+    std::vector<MissionLeg> legs;
+    Length length = 0.0;
+  };
+  struct DestState {
+    Destination dest;
+    VertexId vertex;
+  };
+
+  void require_new_id(const std::string& id, const std::string& field,
+                      const std::vector<std::string>& batch) const;
+  UavState& uav_state(const std::string& id, const std::string& field);
+  void collect_touched(std::vector<VertexId>& owners) const;
+  // Recomputes the routes of these UAVs (by vertex) and returns their ids.
+  std::vector<std::string> refresh(std::vector<VertexId> owners, bool force_all_legs_of_first);
+  void refresh_uav(UavState& u, bool pose_changed);
+  ChangeResult commit(std::vector<std::string> changed);
+  void rebuild_from_scratch();
+
+  Options options_;
+  IncrementalForest forest_;
+  std::map<std::string, UavState> uav_by_id_;
+  std::vector<std::string> uav_order_;  // insertion order
+  std::map<std::string, DestState> dest_by_id_;
+  std::vector<std::string> id_of_vertex_;  // vertex → destination or UAV id
+  std::uint64_t version_ = 0;
+};
+
+}  // namespace uavroute

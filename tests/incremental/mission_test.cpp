@@ -1,0 +1,228 @@
+// The mission state against a from-scratch recomputation after every change,
+// and failed changes that must leave everything as it was.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "core/error.hpp"
+#include "core/geometry.hpp"
+#include "incremental/mission.hpp"
+
+using namespace uavroute;
+
+namespace {
+
+struct Snapshot {
+  std::uint64_t version;
+  double cost, bound;
+  std::vector<std::string> lines;
+};
+
+Snapshot snapshot(const Mission& m) {
+  Snapshot s{m.version(), m.cost(), m.lower_bound(), {}};
+  for (const auto& r : m.routes()) {
+    std::string line = r.uav + ":";
+    for (const auto& d : r.sequence)
+      line += " " + d;
+    for (const auto& l : r.legs)
+      line += " " + std::to_string(l.length);
+    s.lines.push_back(line);
+  }
+  return s;
+}
+
+bool same(const Snapshot& a, const Snapshot& b) {
+  return a.version == b.version && a.cost == b.cost && a.bound == b.bound && a.lines == b.lines;
+}
+
+void check_state(Mission& m) {
+  const VerifyReport r = m.verify();
+  INFO(r.detail);
+  REQUIRE(r.ok);
+  REQUIRE_FALSE(r.replaced);
+  double total = 0.0;
+  std::size_t covered = 0;
+  for (const auto& route : m.routes()) {
+    double len = 0.0;
+    for (const auto& l : route.legs)
+      len += l.length;
+    REQUIRE(len == Approx(route.length).epsilon(1e-12).margin(1e-12));
+    REQUIRE(route.legs.size() == route.sequence.size() + 1);
+    REQUIRE(route.legs.back().to == "home");
+    total += route.length;
+    covered += route.sequence.size();
+  }
+  REQUIRE(covered == m.destination_count());
+  REQUIRE(total == Approx(m.cost()).epsilon(1e-12).margin(1e-12));
+  REQUIRE(m.lower_bound() <= m.cost() + 1e-9);
+}
+
+}  // namespace
+
+TEST_CASE("mission: an empty mission and the first changes", "[incremental][mission]") {
+  Mission m;
+  CHECK(m.routes().empty());
+  CHECK(m.cost() == 0.0);
+  check_state(m);
+  // Destinations before any UAV: named, nothing changes.
+  CHECK_THROWS_WITH(m.add_destinations({{"d1", {1, 1}}}), Catch::Contains("needs a UAV"));
+  CHECK(m.version() == 0);
+  auto r = m.add_uav({"u1", {0, 0, 0}, 10.0, 0.0, std::nullopt});
+  CHECK(r.version == 1);
+  CHECK(r.changed_uavs == std::vector<std::string>{"u1"});
+  r = m.add_destinations({{"d1", {100, 0}}, {"d2", {100, 100}}});
+  CHECK(r.version == 2);
+  CHECK(r.changed_uavs == std::vector<std::string>{"u1"});
+  check_state(m);
+  const auto routes = m.routes();
+  REQUIRE(routes.size() == 1);
+  CHECK(routes[0].sequence.size() == 2);
+  CHECK(m.lower_bound() == Approx(200.0));  // 0→d1→d2: 100 + 100
+}
+
+TEST_CASE("mission: failed changes leave the state exactly as it was", "[incremental][mission]") {
+  Mission m;
+  m.add_uav({"u1", {0, 0, 0}, 5.0, 0.0, std::nullopt});
+  m.add_uav({"u2", {500, 0, 1}, 20.0, 0.0, std::nullopt});
+  m.add_destinations({{"a", {10, 10}}, {"b", {400, 50}}, {"c", {250, -80}}});
+  const Snapshot before = snapshot(m);
+  const double nan = std::nan("");
+  auto expect = [&](auto&& change, const char* field) {
+    try {
+      change();
+      FAIL("no error");
+    } catch (const Error& e) {
+      CHECK_THAT(e.what(), Catch::Contains(field));
+    }
+    CHECK(same(before, snapshot(m)));
+  };
+  // A batch whose last member is bad adds nothing.
+  expect([&] { m.add_destinations({{"x", {1, 1}}, {"y", {nan, 1}}}); }, "destinations[1].x");
+  expect([&] { m.add_destinations({{"x", {1, 1}}, {"x", {2, 2}}}); }, "destinations[1].id");
+  expect([&] { m.add_destinations({{"u1", {1, 1}}}); }, "destinations[0].id");
+  expect([&] { m.add_destinations({{"home", {1, 1}}}); }, "reserved");
+  expect([&] { m.remove_destinations({"a", "nope"}); }, "ids[1]");
+  expect([&] { m.remove_destinations({"a", "a"}); }, "ids[1]");
+  expect([&] { m.add_uav({"u3", {0, 0, 0}, -1.0, 0.0, std::nullopt}); }, "uav.turn_radius");
+  expect([&] { m.add_uav({"a", {0, 0, 0}, 1.0, 0.0, std::nullopt}); }, "uav.id");
+  expect([&] { m.remove_uav("zz"); }, "uav");
+  expect([&] { m.update_uav("u1", {0, 0, nan}); }, "uav.heading");
+  expect([&] { m.update_uav("u1", {5, 5, 0}, {"a", "ghost"}); }, "visited[1]");
+  expect([&] { m.update_uav("ghost", {5, 5, 0}); }, "uav.id");
+  expect([&] { m.set_home("u1", {nan, 0, 0}); }, "home.x");
+  expect([&] { m.routes({"u1", "ghost"}); }, "uavs[1]");
+  m.remove_uav("u2");
+  const Snapshot one = snapshot(m);
+  try {
+    m.remove_uav("u1");  // the last UAV holds destinations
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.code() == Errc::infeasible);
+  }
+  CHECK(same(one, snapshot(m)));
+  check_state(m);
+}
+
+TEST_CASE("mission: 12,000 mixed changes, verified after each", "[incremental][mission]") {
+  for (int variant = 0; variant < 6; ++variant) {
+    std::mt19937_64 rng(500 + variant);
+    std::uniform_real_distribution<double> u(0.0, 2000.0);
+    std::uniform_real_distribution<double> h(-kPi, kPi);
+    std::uniform_int_distribution<int> op(0, 99);
+    Mission m;
+    int next_id = 0;
+    std::vector<std::string> dests;
+    std::vector<std::string> uavs;
+    auto point = [&]() -> Point {
+      switch (variant) {
+        case 1:  // duplicates: a coarse grid
+          return {std::floor(u(rng) / 250) * 250, std::floor(u(rng) / 250) * 250};
+        case 2: {  // collinear
+          const double x = u(rng);
+          return {x, 0.3 * x - 40};
+        }
+        case 3: {  // on a circle
+          const double a = u(rng) / 2000.0 * kTwoPi;
+          return {1000 + 700 * std::cos(a), 1000 + 700 * std::sin(a)};
+        }
+        default:
+          return {u(rng), u(rng)};
+      }
+    };
+    // Variant 4: one UAV only; variant 5: more UAVs than destinations.
+    const int max_uavs = variant == 4 ? 1 : 8;
+    const int max_dests = variant == 5 ? 4 : 60;
+    for (int step = 0; step < 2000; ++step) {
+      const int o = op(rng);
+      INFO("variant " << variant << " step " << step << " op " << o);
+      if (uavs.empty() || (o < 6 && static_cast<int>(uavs.size()) < max_uavs)) {
+        const Point p = point();
+        const std::string id = "u" + std::to_string(next_id++);
+        const double r = std::uniform_real_distribution<double>(0.0, 40.0)(rng);
+        m.add_uav({id, {p.x, p.y, h(rng)}, step % 7 == 0 ? 0.0 : r, 0.0, std::nullopt});
+        uavs.push_back(id);
+      } else if (o < 40 && static_cast<int>(dests.size()) < max_dests) {
+        std::vector<Destination> batch;
+        const int k = o < 10 ? 5 : 1;
+        for (int i = 0; i < k; ++i) {
+          batch.push_back({"d" + std::to_string(next_id++), point()});
+          dests.push_back(batch.back().id);
+        }
+        m.add_destinations(batch);
+      } else if (o < 65 && !dests.empty()) {
+        // Remove one, or a whole cluster of several at once.
+        std::vector<std::string> gone;
+        const std::size_t k = o < 50 ? 1 : std::min<std::size_t>(dests.size(), 4);
+        for (std::size_t i = 0; i < k; ++i) {
+          const std::size_t j =
+              std::uniform_int_distribution<std::size_t>(0, dests.size() - 1)(rng);
+          gone.push_back(dests[j]);
+          dests.erase(dests.begin() + static_cast<std::ptrdiff_t>(j));
+        }
+        m.remove_destinations(gone);
+      } else if (o < 85) {
+        // A pose report: near (coalesced) or far, sometimes with visits.
+        const std::string id =
+            uavs[std::uniform_int_distribution<std::size_t>(0, uavs.size() - 1)(rng)];
+        const Point p = o < 75 ? point() : Point{0.1 * u(rng) / 2000.0, 0.1};
+        std::vector<std::string> visited;
+        if (o % 3 == 0 && !dests.empty()) {
+          visited.push_back(dests.back());
+          dests.pop_back();
+        }
+        m.update_uav(id, {p.x, p.y, h(rng)}, visited);
+      } else if (o < 92 && uavs.size() > 1) {
+        const std::size_t j = std::uniform_int_distribution<std::size_t>(0, uavs.size() - 1)(rng);
+        m.remove_uav(uavs[j]);
+        uavs.erase(uavs.begin() + static_cast<std::ptrdiff_t>(j));
+      } else {
+        const Point p = point();
+        m.set_home(uavs[0], {p.x, p.y, h(rng)});
+      }
+      check_state(m);
+    }
+  }
+}
+
+TEST_CASE("mission: a large mission, verified periodically", "[incremental][mission]") {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(0.0, 50000.0);
+  Mission m;
+  for (int i = 0; i < 12; ++i)
+    m.add_uav({"u" + std::to_string(i), {u(rng), u(rng), 0}, 50, 0, {}});
+  std::vector<Destination> batch;
+  for (int i = 0; i < 3000; ++i)
+    batch.push_back({"d" + std::to_string(i), {u(rng), u(rng)}});
+  m.add_destinations(batch);
+  check_state(m);
+  int next = 3000;
+  for (int step = 0; step < 2000; ++step) {
+    if (step % 2 == 0) {
+      m.add_destinations({{"d" + std::to_string(next++), {u(rng), u(rng)}}});
+    } else {
+      m.remove_destinations({"d" + std::to_string(next - 1 - 2 * (step % 50))});
+    }
+    if (step % 200 == 0) check_state(m);
+  }
+  check_state(m);
+}
