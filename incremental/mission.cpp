@@ -29,8 +29,9 @@ void require_unique(const std::vector<std::string>& ids, const char* list) {
 }
 
 // One leg by algorithm S (or straight without a turning constraint).
-MissionLeg fly(Pose& pose, Point target, double radius, const std::string& to) {
-  MissionLeg leg;
+template <typename LegT, typename To>
+LegT fly_leg(Pose& pose, Point target, double radius, To to) {
+  LegT leg;
   leg.to = to;
   if (radius > 0.0) {
     const DubinsPath path = dubins_to_point(pose, target, radius);
@@ -73,7 +74,7 @@ void Mission::collect_touched(std::vector<VertexId>& owners) const {
   }
 }
 
-void Mission::refresh_uav(UavState& u, bool pose_changed) {
+bool Mission::refresh_uav(UavState& u, bool pose_changed) {
   // The new sequence: the preorder of the UAV's tree, children in vertex
   // order (as core's tree_preorder, so that verify sees the same routes).
   std::vector<VertexId> seq;
@@ -91,27 +92,59 @@ void Mission::refresh_uav(UavState& u, bool pose_changed) {
     for (VertexId w : kids)
       stack.emplace_back(w, v);
   }
-  // Legs before the first changed position stay; the rest are flown again.
+  // Legs before the first changed position stay; the rest are flown again
+  // until the route falls back into step with the old one: where the rest
+  // of the sequence is the old rest (a common suffix) and the arrival
+  // heading is the old one to 1e-12 rad, every later leg would be flown as
+  // before. Heading differences shrink by about r / leg length at each leg,
+  // so an insertion or removal re-flies a few dozen legs, not the route.
   std::size_t from = 0;
   if (!pose_changed) {
     while (from < seq.size() && from < u.sequence.size() && seq[from] == u.sequence[from])
       ++from;
   }
-  u.legs.resize(std::min(from, u.legs.size()));
-  u.sequence = std::move(seq);
+  const std::size_t n_new = seq.size();
+  const std::size_t n_old = u.sequence.size();
+  std::size_t suffix = 0;
+  while (suffix < n_new && suffix < n_old &&
+         seq[n_new - 1 - suffix] == u.sequence[n_old - 1 - suffix]) {
+    ++suffix;
+  }
+  std::vector<CachedLeg> old_legs = std::move(u.legs);
+  const Length old_length = u.length;
+  u.legs.assign(old_legs.begin(),
+                old_legs.begin() + static_cast<std::ptrdiff_t>(std::min(from, old_legs.size())));
   Pose pose = u.uav.pose;
   if (from > 0) {
-    const Point at = forest_.position(u.sequence[from - 1]);
+    const Point at = forest_.position(seq[from - 1]);
     pose = {at.x, at.y, u.legs[from - 1].arrival_heading};
   }
-  for (std::size_t i = from; i < u.sequence.size(); ++i) {
-    const VertexId v = u.sequence[i];
-    u.legs.push_back(fly(pose, forest_.position(v), u.uav.turn_radius, id_of_vertex_[v]));
+  bool resumed = false;
+  for (std::size_t i = from; i < n_new; ++i) {
+    const VertexId v = seq[i];
+    u.legs.push_back(fly_leg<CachedLeg>(pose, forest_.position(v), u.uav.turn_radius, v));
+    // In the common suffix, new position i is old position i + n_old − n_new;
+    // resuming needs a later leg to reuse (the home leg counts).
+    if (!pose_changed && i + suffix >= n_new && old_legs.size() == n_old + 1) {
+      const std::size_t j = i + n_old - n_new;
+      if (std::fabs(wrap_pi(u.legs.back().arrival_heading - old_legs[j].arrival_heading)) < 1e-12) {
+        u.legs.insert(u.legs.end(), old_legs.begin() + static_cast<std::ptrdiff_t>(j + 1),
+                      old_legs.end());
+        resumed = true;
+        break;
+      }
+    }
   }
-  u.legs.push_back(fly(pose, u.uav.home_pose().point(), u.uav.turn_radius, "home"));
+  if (!resumed) {
+    u.legs.push_back(
+        fly_leg<CachedLeg>(pose, u.uav.home_pose().point(), u.uav.turn_radius, kNoVertex));
+  }
+  const bool sequence_changed = from < std::max(n_new, n_old) || n_new != n_old;
+  u.sequence = std::move(seq);
   u.length = 0.0;
-  for (const MissionLeg& l : u.legs)
+  for (const CachedLeg& l : u.legs)
     u.length += l.length;
+  return pose_changed || sequence_changed || u.length != old_length;
 }
 
 std::vector<std::string> Mission::refresh(std::vector<VertexId> owners, bool) {
@@ -121,10 +154,7 @@ std::vector<std::string> Mission::refresh(std::vector<VertexId> owners, bool) {
   for (VertexId o : owners) {
     if (!forest_.alive(o) || !forest_.is_uav(o)) continue;
     UavState& u = uav_by_id_.at(id_of_vertex_[o]);
-    const std::vector<VertexId> old_seq = u.sequence;
-    const Length old_len = u.length;
-    refresh_uav(u, false);
-    if (u.sequence != old_seq || u.length != old_len) changed.push_back(u.uav.id);
+    if (refresh_uav(u, false)) changed.push_back(u.uav.id);
   }
   return changed;
 }
@@ -275,7 +305,10 @@ std::vector<MissionRoute> Mission::routes(const std::vector<std::string>& uavs) 
     r.uav = id;
     for (VertexId v : u.sequence)
       r.sequence.push_back(id_of_vertex_[v]);
-    r.legs = u.legs;
+    for (const CachedLeg& l : u.legs) {
+      r.legs.push_back({l.to == kNoVertex ? std::string("home") : id_of_vertex_[l.to], l.word,
+                        l.length, l.arrival_heading});
+    }
     r.length = u.length;
     out.push_back(std::move(r));
   }
@@ -364,10 +397,11 @@ VerifyReport Mission::verify() {
     Pose pose = u.uav.pose;
     Length mva = 0.0;
     for (std::size_t i = 1; i < order.size(); ++i) {
-      mva += fly(pose, forest_.position(order[i]), u.uav.turn_radius, "").length;
+      mva +=
+          fly_leg<CachedLeg>(pose, forest_.position(order[i]), u.uav.turn_radius, kNoVertex).length;
       if (forest_.owner(order[i]) != u.vertex) r.allocation_match = false;
     }
-    mva += fly(pose, u.uav.home_pose().point(), u.uav.turn_radius, "").length;
+    mva += fly_leg<CachedLeg>(pose, u.uav.home_pose().point(), u.uav.turn_radius, kNoVertex).length;
     r.mva_cost += mva;
     if (u.length > mva + 1e-9 * std::max(1.0, mva)) {
       r.detail += "route of " + id + " is " + std::to_string(u.length) + ", MVA's " +

@@ -104,12 +104,20 @@ class Mission {
   VerifyReport verify();
 
  private:
+  // A leg as kept between changes: its target by vertex (kNoVertex: home),
+  // so that keeping and splicing legs copies no strings.
+  struct CachedLeg {
+    VertexId to = kNoVertex;
+    DubinsWord word = DubinsWord::S;
+    Length length = 0.0;
+    Angle arrival_heading = 0.0;
+  };
   struct UavState {
     Uav uav;  // id, latest pose, radius, home
     VertexId vertex;
     Point anchor;                    // where the forest holds it
     std::vector<VertexId> sequence;  // destination vertices in flying order
-    std::vector<MissionLeg> legs;
+    std::vector<CachedLeg> legs;
     Length length = 0.0;
   };
   struct DestState {
@@ -123,7 +131,8 @@ class Mission {
   void collect_touched(std::vector<VertexId>& owners) const;
   // Recomputes the routes of these UAVs (by vertex) and returns their ids.
   std::vector<std::string> refresh(std::vector<VertexId> owners, bool force_all_legs_of_first);
-  void refresh_uav(UavState& u, bool pose_changed);
+  // Returns whether the route changed.
+  bool refresh_uav(UavState& u, bool pose_changed);
   ChangeResult commit(std::vector<std::string> changed);
   void rebuild_from_scratch();
 

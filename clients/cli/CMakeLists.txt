@@ -4,7 +4,9 @@ add_executable(uavroute
   dubins_command.cpp
   solve_command.cpp
   problem_json.cpp
+  bench_command.cpp
 )
 target_include_directories(uavroute PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(uavroute PRIVATE uavroute_core nlohmann_json::nlohmann_json uavroute_warnings)
+target_link_libraries(uavroute PRIVATE uavroute_core uavroute_incremental nlohmann_json::nlohmann_json
+  uavroute_warnings)
 target_compile_definitions(uavroute PRIVATE UAVROUTE_VERSION="${PROJECT_VERSION}")

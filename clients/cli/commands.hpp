@@ -11,5 +11,6 @@ using Args = std::span<const std::string_view>;
 
 int dubins_command(Args args);
 int solve_command(Args args);
+int bench_command(Args args);
 
 }  // namespace uavroute::cli

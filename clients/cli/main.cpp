@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   }
   if (cmd == "dubins") return uavroute::cli::dubins_command(rest);
   if (cmd == "solve") return uavroute::cli::solve_command(rest);
+  if (cmd == "bench") return uavroute::cli::bench_command(rest);
   std::fprintf(stderr, "uavroute: unknown command '%.*s'\n\n%s", static_cast<int>(cmd.size()),
                cmd.data(), kUsage);
   return 2;

@@ -1,0 +1,174 @@
+// `uavroute bench incremental`: the incremental mission engine against a
+// from-scratch recomputation of the same state, in the same run.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "clients/cli/commands.hpp"
+#include "core/routing.hpp"
+#include "incremental/mission.hpp"
+
+namespace uavroute::cli {
+
+namespace {
+
+constexpr const char* kHelp =
+    "usage: uavroute bench incremental [--destinations N] [--uavs M] [--ops K] [--seed S]\n"
+    "\n"
+    "Builds a random mission (N destinations, M UAVs, uniform in a square\n"
+    "whose side grows with sqrt(N)), then applies K random destination adds\n"
+    "and K random removes. Each change is timed (the mission's whole update:\n"
+    "forest, allocation, affected routes) against a from-scratch geometric\n"
+    "MST forest (Delaunay + Kruskal) of the same state. Prints medians and\n"
+    "p99, peak memory, and last 'speedup: X' (full median / incremental\n"
+    "median). Defaults: N = 10000, M = 20, K = 1000.\n";
+
+using Clock = std::chrono::steady_clock;
+
+double us_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+long peak_rss_kib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+bool parse_size(std::string_view s, std::size_t& out) {
+  if (s.empty()) return false;
+  std::size_t v = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+    v = v * 10 + static_cast<std::size_t>(c - '0');
+  }
+  out = v;
+  return true;
+}
+
+int bench_incremental(Args args) {
+  std::size_t n = 10000, m = 20, k = 1000, seed = 1;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    std::size_t* target = a == "--destinations" ? &n
+                          : a == "--uavs"       ? &m
+                          : a == "--ops"        ? &k
+                          : a == "--seed"       ? &seed
+                                                : nullptr;
+    if (!target || i + 1 >= args.size() || !parse_size(args[i + 1], *target)) {
+      std::fprintf(stderr, "error: %.*s: expected a whole number option (see --help)\n",
+                   static_cast<int>(a.size()), a.data());
+      return 2;
+    }
+    ++i;
+  }
+  if (m == 0) {
+    std::fprintf(stderr, "error: --uavs: at least one UAV\n");
+    return 2;
+  }
+  std::mt19937_64 rng(seed);
+  const double side = 100.0 * std::sqrt(static_cast<double>(std::max<std::size_t>(n, 1)));
+  std::uniform_real_distribution<double> u(0.0, side);
+  std::uniform_real_distribution<double> h(-kPi, kPi);
+  const long rss_before = peak_rss_kib();
+  const auto t_build = Clock::now();
+  Mission mission;
+  for (std::size_t i = 0; i < m; ++i) {
+    mission.add_uav({"u" + std::to_string(i), {u(rng), u(rng), h(rng)}, 50.0, 0.0, std::nullopt});
+  }
+  std::vector<Destination> batch;
+  std::vector<std::string> live;
+  for (std::size_t i = 0; i < n; ++i) {
+    batch.push_back({"d" + std::to_string(i), {u(rng), u(rng)}});
+    live.push_back(batch.back().id);
+  }
+  mission.add_destinations(batch);
+  const double build_ms = us_since(t_build) / 1000.0;
+  const long rss_after = peak_rss_kib();
+
+  // The from-scratch method: the geometric MST forest of the same state.
+  auto full_recompute = [&]() {
+    const Problem p = mission.problem();
+    std::vector<Point> uavs, dests;
+    for (const Uav& x : p.uavs) uavs.push_back(x.pose.point());
+    for (const Destination& d : p.destinations) dests.push_back(d.at);
+    const auto t0 = Clock::now();
+    const SpanningTree f = mva_forest(uavs, dests);
+    const double us = us_since(t0);
+    if (f.edges.size() != dests.size()) std::abort();
+    return us;
+  };
+  std::vector<double> add_us, remove_us, full_us;
+  const std::size_t full_every = std::max<std::size_t>(1, (2 * k) / 100);  // ~100 full runs
+  std::size_t next = n;
+  for (std::size_t op = 0; op < 2 * k; ++op) {
+    auto t0 = Clock::now();
+    if (op % 2 == 0) {
+      const std::string id = "d" + std::to_string(next++);
+      mission.add_destinations({{id, {u(rng), u(rng)}}});
+      add_us.push_back(us_since(t0));
+      live.push_back(id);
+    } else {
+      const std::size_t j = std::uniform_int_distribution<std::size_t>(0, live.size() - 1)(rng);
+      std::swap(live[j], live.back());
+      t0 = Clock::now();
+      mission.remove_destinations({live.back()});
+      remove_us.push_back(us_since(t0));
+      live.pop_back();
+    }
+    if (op % full_every == 0) full_us.push_back(full_recompute());
+  }
+  const VerifyReport check = mission.verify();
+  std::vector<double> all = add_us;
+  all.insert(all.end(), remove_us.begin(), remove_us.end());
+  std::printf("mission: %zu destinations, %zu UAVs, %zu adds + %zu removes (seed %zu)\n", n, m, k,
+              k, seed);
+  std::printf("build (one batch of %zu): %.1f ms\n", n, build_ms);
+  std::printf("%-28s %12s %12s\n", "", "median (us)", "p99 (us)");
+  std::printf("%-28s %12.1f %12.1f\n", "incremental add", quantile(add_us, 0.5),
+              quantile(add_us, 0.99));
+  std::printf("%-28s %12.1f %12.1f\n", "incremental remove", quantile(remove_us, 0.5),
+              quantile(remove_us, 0.99));
+  std::printf("%-28s %12.1f %12.1f\n", "incremental (all changes)", quantile(all, 0.5),
+              quantile(all, 0.99));
+  std::printf("%-28s %12.1f %12.1f\n", "full recompute (geometric)", quantile(full_us, 0.5),
+              quantile(full_us, 0.99));
+  std::printf("peak memory: %ld KiB (mission build added %ld KiB, %.0f bytes per destination)\n",
+              rss_after, rss_after - rss_before,
+              1024.0 * static_cast<double>(rss_after - rss_before) / static_cast<double>(std::max<std::size_t>(n, 1)));
+  std::printf("verify after the stream: %s (incremental W %.6f, rebuilt W %.6f)\n",
+              check.ok ? "ok" : check.detail.c_str(), check.incremental_weight,
+              check.rebuilt_weight);
+  std::printf("speedup: %.1f\n", quantile(full_us, 0.5) / std::max(quantile(all, 0.5), 1e-9));
+  return check.ok ? 0 : 1;
+}
+
+}  // namespace
+
+int bench_command(Args args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::fputs(kHelp, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "incremental") return bench_incremental(Args(args.data() + 1, args.size() - 1));
+  std::fprintf(stderr, "error: unknown benchmark '%.*s' (known: incremental)\n",
+               static_cast<int>(args[0].size()), args[0].data());
+  return 2;
+}
+
+}  // namespace uavroute::cli
