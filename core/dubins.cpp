@@ -292,81 +292,126 @@ struct Best {
   Tpq tpq;
 };
 
+// 1.0 when the angle of z in [0, 2π) exceeds that of w by more than
+// rounding, 0.0 otherwise (a tie counts as "not more": bounds stay below).
+inline double angle_exceeds(double zx, double zy, double wx, double wy) {
+  // Upper half plane [0, π) is 0, lower [π, 2π) is 1. Written with & and |
+  // on comparisons so that it compiles to flag arithmetic, not branches.
+  const bool hz = (zy < 0.0) | ((zy == 0.0) & (zx < 0.0));
+  const bool hw = (wy < 0.0) | ((wy == 0.0) & (wx < 0.0));
+  const double cross = wx * zy - wy * zx;  // > 0: z is counter-clockwise of w
+  const bool ccw =
+      cross > 1e-14 * (std::fabs(zx) + std::fabs(zy)) * (std::fabs(wx) + std::fabs(wy));
+  return static_cast<double>((hz & !hw) | ((hz == hw) & ccw));
+}
+
 // The fast method: the same six words as the baseline, with every angle
-// difference of the closed forms done as a complex product, so that the
-// only elementary functions are two sincos (the headings) and one
-// fast_arg2pi per word. In kPoseWords order (LSL, LSR, RSL, RSR, RLR, LRL),
-// z is the complex number whose angle is the first arc t (shifted by half
-// the middle arc for CCC words) and, with δ = th1 − th0,
+// difference of the closed forms done as a complex product (only two
+// sincos, for the headings), and a bound that decides most words without
+// any arctangent. In kPoseWords order (LSL, LSR, RSL, RSR, RLR, LRL), z is
+// the complex number whose angle is the first arc t (shifted by half the
+// middle arc for CCC words) and, with δ = th1 − th0,
 //   LSL q = δ − t, LSR q = t − δ, RSL q = t + δ, RSR q = −δ − t,
 //   RLR q = −δ − t + mid, LRL q = δ − t + mid   (all mod 2π).
-// Whether a mixed word exists is a coin flip on random poses, so every CSC
-// word is computed and an infeasible one gets a huge length instead of a
-// branch; CCC words are skipped when d ≥ 4, where none can exist.
+// Lower bounds, in radii:
+//   - LSL is p + δ, plus a full turn exactly when t passes δ: a cross
+//     product decides, so the bound is the length; RSR likewise with 2π − δ;
+//   - a mixed word turns at least the net heading change the short way:
+//     t + q ≥ min(δ, 2π − δ), since q ≡ t ∓ δ;
+//   - a CCC word's middle arc is longer than π.
+// The word with the least bound is evaluated exactly (one fast_arg2pi),
+// then any other whose bound undercuts the best length so far.
 Best fast_shortest(const VectorFrame& f) {
-  constexpr double kNever = 1e300;
+  constexpr double kQSign[6] = {-1.0, 1.0, 1.0, -1.0, -1.0, -1.0};
+  const double inf = std::numeric_limits<double>::infinity();
   const double delta = f.turn;
+  const double right_turn = wrap_once_up(-delta);
+  const double qconst[6] = {delta, -delta, delta, -delta, -delta, delta};
   const double d = f.d;
   const double d2 = d * d;
-  Best best{DubinsWord::LSL, {0.0, 0.0, 0.0}};
-  double best_len = std::numeric_limits<double>::infinity();
-  auto offer = [&](DubinsWord w, double t, double p, double q, double penalty) {
-    const double len = t + p + q + penalty;
-    if (len < best_len) {
-      best_len = len;
-      best = {w, {t, p, q}};
-    }
-  };
-  // LSL: v = (d + sa − sb, cb − ca), p = |v|, z = v · conj(a).
-  const double lvx = d + f.sa - f.sb;
-  const double lvy = f.cb - f.ca;
-  const double t_lsl = snap_angle(fast_arg2pi(lvx * f.ca + lvy * f.sa, lvy * f.ca - lvx * f.sa));
-  offer(DubinsWord::LSL, t_lsl, std::sqrt(lvx * lvx + lvy * lvy), wrap_once_up(delta - t_lsl), 0.0);
-  // RSR: v = (d − sa + sb, ca − cb), z = a · conj(v).
-  const double rvx = d - f.sa + f.sb;
-  const double rvy = f.ca - f.cb;
-  const double t_rsr = snap_angle(fast_arg2pi(f.ca * rvx + f.sa * rvy, f.sa * rvx - f.ca * rvy));
-  const double right_turn = wrap_once_up(-delta);
-  offer(DubinsWord::RSR, t_rsr, std::sqrt(rvx * rvx + rvy * rvy), wrap_once_up(right_turn - t_rsr),
-        0.0);
-  {
-    // LSR: w = (d + sa + sb, −ca − cb), u = (p, −2), z = w · conj(u) · conj(a).
-    const double p2 = -2.0 + d2 + 2.0 * f.cab + 2.0 * d * (f.sa + f.sb);
-    const double no = negative_flag(p2);  // the circles are closer than 2r
-    const double p = std::sqrt(p2 * (1.0 - no));
-    const double wx = d + f.sa + f.sb;
-    const double wy = -f.ca - f.cb;
-    const double ux = wx * p - wy * 2.0;
-    const double uy = wy * p + wx * 2.0;
-    const double t = snap_angle(fast_arg2pi(ux * f.ca + uy * f.sa, uy * f.ca - ux * f.sa));
-    offer(DubinsWord::LSR, t, p, wrap_once_up(t - delta), kNever * no);
+  double zx[6], zy[6], body[6], bound[6];
+  // (cos δ, sin δ) = b · conj(a).
+  const double ex = f.cb * f.ca + f.sb * f.sa;
+  const double ey = f.sb * f.ca - f.cb * f.sa;
+  {  // LSL: v = (d + sa − sb, cb − ca), p = |v|, z = v · conj(a).
+    const double vx = d + f.sa - f.sb;
+    const double vy = f.cb - f.ca;
+    body[0] = std::sqrt(vx * vx + vy * vy);
+    zx[0] = vx * f.ca + vy * f.sa;
+    zy[0] = vy * f.ca - vx * f.sa;
+    bound[0] = body[0] + delta + kTwoPi * angle_exceeds(zx[0], zy[0], ex, ey);
   }
-  {
-    // RSL: w = (d − sa − sb, ca + cb), u = (p, 2), z = a · conj(w) · u.
+  {  // RSR: v = (d − sa + sb, ca − cb), z = a · conj(v); e^{i(2π−δ)} = conj(e^{iδ}).
+    const double vx = d - f.sa + f.sb;
+    const double vy = f.ca - f.cb;
+    body[3] = std::sqrt(vx * vx + vy * vy);
+    zx[3] = f.ca * vx + f.sa * vy;
+    zy[3] = f.sa * vx - f.ca * vy;
+    bound[3] = body[3] + right_turn + kTwoPi * angle_exceeds(zx[3], zy[3], ex, -ey);
+  }
+  const double short_turn = std::min(delta, right_turn);
+  {  // LSR: w = (d + sa + sb, −ca − cb), u = (p, −2), z = w · conj(u) · conj(a).
+    const double p2 = -2.0 + d2 + 2.0 * f.cab + 2.0 * d * (f.sa + f.sb);
+    bound[1] = inf;
+    if (p2 >= 0.0) {
+      const double p = std::sqrt(p2);
+      const double wx = d + f.sa + f.sb;
+      const double wy = -f.ca - f.cb;
+      const double ux = wx * p - wy * 2.0;
+      const double uy = wy * p + wx * 2.0;
+      body[1] = p;
+      zx[1] = ux * f.ca + uy * f.sa;
+      zy[1] = uy * f.ca - ux * f.sa;
+      bound[1] = p + short_turn;
+    }
+  }
+  {  // RSL: w = (d − sa − sb, ca + cb), u = (p, 2), z = a · conj(w) · u.
     const double p2 = -2.0 + d2 + 2.0 * f.cab - 2.0 * d * (f.sa + f.sb);
-    const double no = negative_flag(p2);
-    const double p = std::sqrt(p2 * (1.0 - no));
-    const double wx = d - f.sa - f.sb;
-    const double wy = f.ca + f.cb;
-    const double ax = f.ca * wx + f.sa * wy;
-    const double ay = f.sa * wx - f.ca * wy;
-    const double t = snap_angle(fast_arg2pi(ax * p - ay * 2.0, ay * p + ax * 2.0));
-    offer(DubinsWord::RSL, t, p, wrap_once_down(t + delta), kNever * no);
+    bound[2] = inf;
+    if (p2 >= 0.0) {
+      const double p = std::sqrt(p2);
+      const double wx = d - f.sa - f.sb;
+      const double wy = f.ca + f.cb;
+      const double ax = f.ca * wx + f.sa * wy;
+      const double ay = f.sa * wx - f.ca * wy;
+      body[2] = p;
+      zx[2] = ax * p - ay * 2.0;
+      zy[2] = ay * p + ax * 2.0;
+      bound[2] = p + short_turn;
+    }
   }
   // CCC words exist only when the end circles are within 4r of each other,
-  // which needs d < 4. The middle arc is 2π − acos(c), and acos(c) is the
-  // angle of (c, √((1 − c)(1 + c))), the product keeping precision near ±1.
-  // RLR's first arc starts from RSR's line of centres, LRL's from LSL's.
+  // which needs d < 4; body keeps c until the middle arc is needed.
+  bound[4] = bound[5] = inf;
   if (d < 4.0) {
-    for (const bool rlr : {true, false}) {
-      const double c0 =
-          (6.0 - d2 + 2.0 * f.cab + 2.0 * d * (rlr ? f.sa - f.sb : f.sb - f.sa)) / 8.0;
-      const double no = negative_flag(1.0 - std::fabs(c0));
-      const double c = c0 * (1.0 - no);  // any value in [-1, 1] will do when infeasible
-      const double mid = snap_angle(kTwoPi - fast_arg2pi(c, std::sqrt((1.0 - c) * (1.0 + c))));
-      const double t = wrap_once_down((rlr ? t_rsr : t_lsl) + mid / 2.0);
-      const double q = wrap_twice((rlr ? -delta : delta) - t + mid);
-      offer(rlr ? DubinsWord::RLR : DubinsWord::LRL, t, mid, q, kNever * no);
+    const double c4 = (6.0 - d2 + 2.0 * f.cab + 2.0 * d * (f.sa - f.sb)) / 8.0;
+    const double c5 = (6.0 - d2 + 2.0 * f.cab + 2.0 * d * (f.sb - f.sa)) / 8.0;
+    if (std::fabs(c4) <= 1.0) bound[4] = kPi, body[4] = c4, zx[4] = zx[3], zy[4] = zy[3];
+    if (std::fabs(c5) <= 1.0) bound[5] = kPi, body[5] = c5, zx[5] = zx[0], zy[5] = zy[0];
+  }
+  auto exact = [&](int i) -> Tpq {
+    const double t0 = snap_angle(fast_arg2pi(zx[i], zy[i]));
+    if (i < 4) return {t0, body[i], wrap_twice(kQSign[i] * t0 + qconst[i])};
+    // The middle arc is 2π − acos(c); acos(c) is the angle of
+    // (c, √((1 − c)(1 + c))), the product keeping precision near ±1.
+    const double c = body[i];
+    const double mid = snap_angle(kTwoPi - fast_arg2pi(c, std::sqrt((1.0 - c) * (1.0 + c))));
+    const double t = wrap_once_down(t0 + mid / 2.0);
+    return {t, mid, wrap_twice(kQSign[i] * t + qconst[i] + mid)};
+  };
+  int first = 0;
+  for (int i = 1; i < 6; ++i)
+    first = bound[i] < bound[first] ? i : first;
+  Best best{kPoseWords[static_cast<std::size_t>(first)], exact(first)};
+  double best_len = best.tpq[0] + best.tpq[1] + best.tpq[2];
+  bound[first] = inf;
+  for (int i = 0; i < 6; ++i) {
+    if (!(bound[i] < best_len - 1e-12 * best_len)) continue;  // cannot be shorter
+    const Tpq tpq = exact(i);
+    const double len = tpq[0] + tpq[1] + tpq[2];
+    if (len < best_len) {
+      best_len = len;
+      best = {kPoseWords[static_cast<std::size_t>(i)], tpq};
     }
   }
   return best;
