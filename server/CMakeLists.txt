@@ -1,1 +1,13 @@
-# uavrouted (filled in by the server).
+# The server's layers: the wire codec, the store, the service (missions and
+# methods) and JSON-RPC framing form a library testable without sockets;
+# uavrouted adds Asio sessions, the acceptor and signals.
+add_library(uavroute_server STATIC
+  codec.cpp
+  store.cpp
+  service.cpp
+  request_handler.cpp
+)
+target_include_directories(uavroute_server PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavroute_server
+  PUBLIC uavroute_incremental nlohmann_json::nlohmann_json SQLite::SQLite3
+  PRIVATE uavroute_warnings)

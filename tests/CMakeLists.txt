@@ -14,8 +14,10 @@ add_executable(uavroute_tests
   core/routing_test.cpp
   incremental/forest_test.cpp
   incremental/mission_test.cpp
+  server/service_test.cpp
 )
-target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_oracles
+target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_server
+  uavroute_oracles
   Catch2::Catch2
   uavroute_warnings)
 target_compile_definitions(uavroute_tests PRIVATE

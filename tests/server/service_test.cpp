@@ -1,0 +1,212 @@
+// The server's request handling without sockets: JSON-RPC framing, every
+// kind of bad input, durability through the store, subscriptions.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <random>
+
+#include "server/request_handler.hpp"
+#include "server/rpc_error.hpp"
+#include "server/service.hpp"
+#include "server/store.hpp"
+
+using namespace uavroute;
+using namespace uavroute::server;
+using nlohmann::json;
+
+namespace {
+
+struct Collector : Subscriber {
+  std::vector<json> lines;
+  void deliver(std::string line) override { lines.push_back(json::parse(line)); }
+};
+
+json rpc(Service& s, const json& req, const std::shared_ptr<Subscriber>& who = nullptr) {
+  const std::string out = handle_line(s, req.dump(), who);
+  return out.empty() ? json(nullptr) : json::parse(out);
+}
+
+json call(Service& s, const std::string& method, const json& params, int id = 1) {
+  return rpc(s, {{"jsonrpc", "2.0"}, {"id", id}, {"method", method}, {"params", params}});
+}
+
+std::string temp_dir(const std::string& tag) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("uavroute-test-" + tag + "-" + std::to_string(std::random_device{}()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+const json kCreate = {
+    {"mission", "m1"},
+    {"uavs",
+     {{{"id", "u1"}, {"x", 0}, {"y", 0}, {"heading", 0}, {"turn_radius", 30}},
+      {{"id", "u2"}, {"x", 800}, {"y", 0}, {"heading", 1.5}, {"turn_radius", 60}}}},
+    {"destinations",
+     {{{"id", "a"}, {"x", 100}, {"y", 50}},
+      {{"id", "b"}, {"x", 700}, {"y", 120}},
+      {{"id", "c"}, {"x", 400}, {"y", -300}}}}};
+
+}  // namespace
+
+TEST_CASE("service: a mission's life through JSON-RPC", "[server]") {
+  Service s(nullptr);
+  json r = call(s, "mission.create", kCreate);
+  REQUIRE(r.contains("result"));
+  CHECK(r["result"]["version"] == 3);  // two UAVs, one batch of destinations
+  r = call(s, "routes.get", {{"mission", "m1"}});
+  REQUIRE(r["result"]["routes"].size() == 2);
+  CHECK(r["result"]["cost"].get<double>() >= r["result"]["lower_bound"].get<double>());
+  r = call(s, "destinations.add",
+           {{"mission", "m1"}, {"destinations", {{{"id", "d"}, {"x", 120}, {"y", 90}}}}});
+  CHECK(r["result"]["version"] == 4);
+  CHECK(r["result"]["changed"] == json::array({"u1"}));
+  r = call(s, "uavs.update",
+           {{"mission", "m1"},
+            {"uav", {{"id", "u1"}, {"x", 90}, {"y", 40}, {"heading", 0.3}}},
+            {"visited", {"a"}}});
+  CHECK(r["result"]["version"] == 5);
+  r = call(s, "mission.verify", {{"mission", "m1"}});
+  CHECK(r["result"]["ok"] == true);
+  r = call(s, "mission.list", json::object());
+  REQUIRE(r["result"]["missions"].size() == 1);
+  CHECK(r["result"]["missions"][0]["destinations"] == 3);
+  r = call(s, "server.stats", json::object());
+  CHECK(r["result"]["requests"].get<int>() >= 6);
+  r = call(s, "mission.delete", {{"mission", "m1"}});
+  CHECK(r["result"]["deleted"] == true);
+  CHECK(call(s, "routes.get", {{"mission", "m1"}})["error"]["code"] == kUnknownMission);
+}
+
+TEST_CASE("service: every kind of bad input, and nothing changes", "[server][errors]") {
+  Service s(nullptr);
+  call(s, "mission.create", kCreate);
+  const json before = call(s, "routes.get", {{"mission", "m1"}})["result"];
+  auto err = [&](const std::string& line) {
+    const std::string out = handle_line(s, line, nullptr);
+    REQUIRE_FALSE(out.empty());
+    return json::parse(out)["error"];
+  };
+  CHECK(err("{not json")["code"] == kParseError);
+  CHECK(err("[]")["code"] == kInvalidRequest);
+  CHECK(err("42")["code"] == kInvalidRequest);
+  CHECK(err(R"({"jsonrpc":"1.0","id":1,"method":"mission.list"})")["code"] == kInvalidRequest);
+  CHECK(err(R"({"jsonrpc":"2.0","id":1})")["code"] == kInvalidRequest);
+  CHECK(err(R"({"jsonrpc":"2.0","id":1,"method":"no.such"})")["code"] == kMethodNotFound);
+  CHECK(err(R"({"jsonrpc":"2.0","id":1,"method":"routes.get","params":[1]})")["code"] ==
+        kInvalidParams);
+  json e = err(R"({"jsonrpc":"2.0","id":1,"method":"routes.get","params":{"mission":"zz"}})");
+  CHECK(e["code"] == kUnknownMission);
+  e = err(
+      R"({"jsonrpc":"2.0","id":1,"method":"destinations.add","params":{"mission":"m1","destinations":[{"id":"q","x":"1","y":2}]}})");
+  CHECK(e["code"] == kInvalidParams);
+  CHECK(e["data"]["field"] == "destinations[0].x");
+  e = err(
+      R"({"jsonrpc":"2.0","id":1,"method":"destinations.add","params":{"mission":"m1","destinations":[{"id":"a","x":1,"y":2}]}})");
+  CHECK(e["code"] == kDuplicateId);
+  e = err(
+      R"({"jsonrpc":"2.0","id":1,"method":"destinations.add","params":{"mission":"m1","destinations":[{"id":"q","x":1e999,"y":2}]}})");
+  CHECK(e["code"] == kParseError);  // not a finite number: not valid JSON for us
+  e = err(
+      R"({"jsonrpc":"2.0","id":1,"method":"destinations.remove","params":{"mission":"m1","ids":["zz"]}})");
+  CHECK(e["code"] == kUnknownId);
+  CHECK(e["data"]["field"] == "ids[0]");
+  e = err(
+      R"({"jsonrpc":"2.0","id":1,"method":"uavs.add","params":{"mission":"m1","uav":{"id":"u9","x":0,"y":0,"turn_radius":-2}}})");
+  CHECK(e["data"]["field"] == "uav.turn_radius");
+  e = err(
+      R"({"jsonrpc":"2.0","id":1,"method":"uavs.update","params":{"mission":"m1","uav":{"id":"u1","x":0,"y":0}}})");
+  CHECK(e["data"]["field"] == "uav.heading");
+  e = err(R"({"jsonrpc":"2.0","id":1,"method":"routes.get","params":{"mission":"m1","typo":1}})");
+  CHECK(e["data"]["field"] == "typo");
+  e = err(R"({"jsonrpc":"2.0","id":1,"method":"mission.create","params":{"mission":"m1"}})");
+  CHECK(e["code"] == kMissionExists);
+  // A batch: the bad member fails alone; the good one runs; notifications
+  // (no id) get no answer.
+  const std::string batch =
+      R"([{"jsonrpc":"2.0","id":"a","method":"destinations.remove","params":{"mission":"m1","ids":["nope"]}},)"
+      R"({"jsonrpc":"2.0","method":"server.stats"},)"
+      R"({"jsonrpc":"2.0","id":"b","method":"routes.get","params":{"mission":"m1"}}])";
+  const json out = json::parse(handle_line(s, batch, nullptr));
+  REQUIRE(out.size() == 2);
+  CHECK(out[0]["id"] == "a");
+  CHECK(out[0].contains("error"));
+  CHECK(out[1]["id"] == "b");
+  CHECK(out[1]["result"] == before);
+  CHECK(handle_line(s, R"({"jsonrpc":"2.0","method":"mission.list"})", nullptr).empty());
+  CHECK(json::parse(oversized_line_error(1 << 20))["error"]["code"] == kInvalidRequest);
+  // After all of that, the mission is exactly as it was.
+  CHECK(call(s, "routes.get", {{"mission", "m1"}})["result"] == before);
+}
+
+TEST_CASE("service: acknowledged changes survive a restart", "[server][store]") {
+  const std::string dir = temp_dir("store");
+  json expected;
+  {
+    Store store(dir, false);
+    Service s(&store);
+    call(s, "mission.create", kCreate);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-500, 1500);
+    for (int i = 0; i < 200; ++i) {
+      call(s, "destinations.add",
+           {{"mission", "m1"},
+            {"destinations", {{{"id", "x" + std::to_string(i)}, {"x", u(rng)}, {"y", u(rng)}}}}});
+      if (i % 3 == 0)
+        call(s, "destinations.remove", {{"mission", "m1"}, {"ids", {"x" + std::to_string(i / 2)}}});
+      if (i % 10 == 0)
+        call(s, "uavs.update",
+             {{"mission", "m1"},
+              {"uav", {{"id", "u2"}, {"x", u(rng)}, {"y", u(rng)}, {"heading", 0.5}}}});
+      // A failed change is not stored.
+      call(s, "destinations.remove", {{"mission", "m1"}, {"ids", {"never"}}});
+    }
+    call(s, "mission.create", {{"mission", "gone"}});
+    call(s, "mission.delete", {{"mission", "gone"}});
+    expected = call(s, "routes.get", {{"mission", "m1"}})["result"];
+  }
+  Store store(dir, false);
+  Service s(&store);
+  const auto reports = s.restore();
+  REQUIRE(reports.size() == 1);
+  CHECK(reports[0].first == "m1");
+  CHECK(reports[0].second.ok);
+  CHECK(call(s, "routes.get", {{"mission", "m1"}})["result"] == expected);
+  CHECK(call(s, "routes.get", {{"mission", "gone"}})["error"]["code"] == kUnknownMission);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("service: subscribers get only the changed routes", "[server]") {
+  Service s(nullptr);
+  call(s, "mission.create", kCreate);
+  auto watcher = std::make_shared<Collector>();
+  CHECK(rpc(s,
+            {{"jsonrpc", "2.0"},
+             {"id", 7},
+             {"method", "mission.subscribe"},
+             {"params", {{"mission", "m1"}}}},
+            watcher)["result"]["subscribed"] == true);
+  call(s, "destinations.add",
+       {{"mission", "m1"}, {"destinations", {{{"id", "near1"}, {"x", 5}, {"y", 5}}}}});
+  REQUIRE(watcher->lines.size() == 1);
+  const json& n = watcher->lines[0];
+  CHECK(n["method"] == "routes.changed");
+  CHECK(n["params"]["version"] == 4);
+  REQUIRE(n["params"]["routes"].size() == 1);
+  CHECK(n["params"]["routes"][0]["uav"] == "u1");
+  call(s, "uavs.remove", {{"mission", "m1"}, {"id", "u2"}});
+  REQUIRE(watcher->lines.size() == 2);
+  CHECK(watcher->lines[1]["params"]["removed"] == json::array({"u2"}));
+  // A failed change notifies nobody.
+  call(s, "uavs.remove", {{"mission", "m1"}, {"id", "u2"}});
+  CHECK(watcher->lines.size() == 2);
+  rpc(s,
+      {{"jsonrpc", "2.0"},
+       {"id", 8},
+       {"method", "mission.unsubscribe"},
+       {"params", {{"mission", "m1"}}}},
+      watcher);
+  call(s, "destinations.add",
+       {{"mission", "m1"}, {"destinations", {{{"id", "near2"}, {"x", 6}, {"y", 5}}}}});
+  CHECK(watcher->lines.size() == 2);
+}
