@@ -11,3 +11,7 @@ target_include_directories(uavroute_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavroute_server
   PUBLIC uavroute_incremental nlohmann_json::nlohmann_json SQLite::SQLite3
   PRIVATE uavroute_warnings)
+
+add_executable(uavrouted uavrouted.cpp session.cpp)
+target_link_libraries(uavrouted PRIVATE uavroute_server spdlog::spdlog Threads::Threads
+  Boost::headers uavroute_warnings)

@@ -1,0 +1,151 @@
+// uavrouted: the long-running re-planning server.
+//   uavrouted [--listen HOST:PORT] [--data DIR] [--threads N] [--no-fsync]
+//             [--log-level LEVEL]
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <utility>  // before Boost 1.74 asio: it needs std::exchange
+
+#include <boost/asio.hpp>
+#include <cstdio>
+#include <iostream>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "server/rpc_error.hpp"
+#include "server/service.hpp"
+#include "server/session.hpp"
+#include "server/store.hpp"
+
+namespace asio = boost::asio;
+using asio::ip::tcp;
+using namespace uavroute::server;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: uavrouted [--listen HOST:PORT] [--data DIR] [--threads N] [--no-fsync]\n"
+    "                 [--log-level trace|debug|info|warn|error]\n"
+    "\n"
+    "Serves JSON-RPC 2.0 over TCP, one message per line (docs/protocol.md).\n"
+    "  --listen     address to listen on (default 127.0.0.1:7878; port 0 picks one)\n"
+    "  --data       directory of the durable store (default ./uavroute-data)\n"
+    "  --threads    worker threads for requests (default 4)\n"
+    "  --no-fsync   commit without waiting for the disk (still crash-safe for the\n"
+    "               process; not for power loss)\n"
+    "The first line on stdout is 'listening on HOST:PORT'.\n";
+
+struct Options {
+  std::string host = "127.0.0.1";
+  unsigned short port = 7878;
+  std::string data = "./uavroute-data";
+  std::size_t threads = 4;
+  bool fsync = true;
+  std::string log_level = "info";
+};
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::runtime_error(a + ": needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else if (a == "--listen") {
+      const std::string v = value();
+      const auto colon = v.rfind(':');
+      if (colon == std::string::npos) throw std::runtime_error("--listen: expected HOST:PORT");
+      o.host = v.substr(0, colon);
+      const long port = std::stol(v.substr(colon + 1));
+      if (port < 0 || port > 65535) throw std::runtime_error("--listen: port out of range");
+      o.port = static_cast<unsigned short>(port);
+    } else if (a == "--data") {
+      o.data = value();
+    } else if (a == "--threads") {
+      o.threads = std::stoul(value());
+      if (o.threads == 0) throw std::runtime_error("--threads: at least 1");
+    } else if (a == "--no-fsync") {
+      o.fsync = false;
+    } else if (a == "--log-level") {
+      o.log_level = value();
+    } else {
+      throw std::runtime_error("unknown option '" + a + "'");
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  try {
+    parse(argc, argv, opt);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "uavrouted: %s\n\n%s", e.what(), kUsage);
+    return 2;
+  }
+  auto logger = spdlog::stderr_color_mt("uavrouted");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(opt.log_level));
+  try {
+    Store store(opt.data, opt.fsync);
+    Service service(&store);
+    for (const auto& [name, report] : service.restore()) {
+      if (report.ok) {
+        spdlog::info("mission '{}' restored and verified", name);
+      } else {
+        spdlog::error("mission '{}' restored but failed verification ({}); rebuilt state kept",
+                      name, report.detail);
+      }
+    }
+    asio::io_context io;
+    asio::thread_pool workers(opt.threads);
+    tcp::acceptor acceptor(io, tcp::endpoint(asio::ip::make_address(opt.host), opt.port));
+    std::printf("listening on %s:%u\n", opt.host.c_str(),
+                static_cast<unsigned>(acceptor.local_endpoint().port()));
+    std::fflush(stdout);
+    std::mutex sessions_lock;
+    std::list<std::weak_ptr<Session>> sessions;
+    std::function<void()> accept = [&] {
+      acceptor.async_accept(asio::make_strand(io), [&](boost::system::error_code ec,
+                                                       tcp::socket socket) {
+        if (ec) {
+          if (ec != asio::error::operation_aborted) spdlog::warn("accept: {}", ec.message());
+          return;
+        }
+        auto s = std::make_shared<Session>(std::move(socket), service, workers, SessionLimits{});
+        {
+          std::lock_guard<std::mutex> g(sessions_lock);
+          sessions.remove_if([](const std::weak_ptr<Session>& w) { return w.expired(); });
+          sessions.push_back(s);
+        }
+        s->start();
+        accept();
+      });
+    };
+    accept();
+    asio::signal_set signals(io, SIGINT, SIGTERM);
+    signals.async_wait([&](boost::system::error_code, int sig) {
+      spdlog::info("signal {}: shutting down", sig);
+      boost::system::error_code ignored;
+      acceptor.close(ignored);
+      std::lock_guard<std::mutex> g(sessions_lock);
+      for (auto& w : sessions) {
+        if (auto s = w.lock()) s->shutdown();
+      }
+    });
+    io.run();  // returns when the acceptor and every session are gone
+    workers.join();
+    spdlog::info("store closed; bye");
+  } catch (const std::exception& e) {
+    spdlog::critical("{}", e.what());
+    return 1;
+  }
+  return 0;
+}
