@@ -166,6 +166,7 @@ ChangeResult Mission::commit(std::vector<std::string> changed) {
 }
 
 ChangeResult Mission::add_destinations(const std::vector<Destination>& destinations) {
+  if (destinations.empty()) return {version_, {}};  // nothing to do: no new version
   std::vector<std::string> batch;
   for (std::size_t i = 0; i < destinations.size(); ++i) {
     const std::string f = "destinations[" + std::to_string(i) + "]";
@@ -188,6 +189,7 @@ ChangeResult Mission::add_destinations(const std::vector<Destination>& destinati
 }
 
 ChangeResult Mission::remove_destinations(const std::vector<std::string>& ids) {
+  if (ids.empty()) return {version_, {}};  // nothing to do: no new version
   require_unique(ids, "ids");
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (!dest_by_id_.count(ids[i])) {
