@@ -44,3 +44,12 @@ target_compile_definitions(uavroute_e2e_tests PRIVATE
   UAVROUTED_BIN="$<TARGET_FILE:uavrouted>" UAVROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(uavroute_e2e_tests uavrouted)
 catch_discover_tests(uavroute_e2e_tests TEST_PREFIX "e2e/")
+add_test(NAME cli.online COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/online_cli_test.sh
+  $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/demo.jsonl)
+find_program(UAVROUTE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT UAVROUTE_PYTHON)
+  find_program(UAVROUTE_PYTHON python3 REQUIRED)
+endif()
+add_test(NAME python.client COMMAND ${UAVROUTE_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/server/python_client_test.py $<TARGET_FILE:uavrouted>
+  ${PROJECT_SOURCE_DIR}/clients/python)

@@ -5,8 +5,10 @@ add_executable(uavroute
   solve_command.cpp
   problem_json.cpp
   bench_command.cpp
+  online_commands.cpp
 )
 target_include_directories(uavroute PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(uavroute PRIVATE uavroute_core uavroute_incremental nlohmann_json::nlohmann_json
+target_link_libraries(uavroute PRIVATE uavroute_core uavroute_incremental uavroute_client
+  nlohmann_json::nlohmann_json
   uavroute_warnings)
 target_compile_definitions(uavroute PRIVATE UAVROUTE_VERSION="${PROJECT_VERSION}")

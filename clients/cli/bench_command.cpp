@@ -105,8 +105,10 @@ int bench_incremental(Args args) {
   auto full_recompute = [&]() {
     const Problem p = mission.problem();
     std::vector<Point> uavs, dests;
-    for (const Uav& x : p.uavs) uavs.push_back(x.pose.point());
-    for (const Destination& d : p.destinations) dests.push_back(d.at);
+    for (const Uav& x : p.uavs)
+      uavs.push_back(x.pose.point());
+    for (const Destination& d : p.destinations)
+      dests.push_back(d.at);
     const auto t0 = Clock::now();
     const SpanningTree f = mva_forest(uavs, dests);
     const double us = us_since(t0);
@@ -150,7 +152,8 @@ int bench_incremental(Args args) {
               quantile(full_us, 0.99));
   std::printf("peak memory: %ld KiB (mission build added %ld KiB, %.0f bytes per destination)\n",
               rss_after, rss_after - rss_before,
-              1024.0 * static_cast<double>(rss_after - rss_before) / static_cast<double>(std::max<std::size_t>(n, 1)));
+              1024.0 * static_cast<double>(rss_after - rss_before) /
+                  static_cast<double>(std::max<std::size_t>(n, 1)));
   std::printf("verify after the stream: %s (incremental W %.6f, rebuilt W %.6f)\n",
               check.ok ? "ok" : check.detail.c_str(), check.incremental_weight,
               check.rebuilt_weight);

@@ -12,5 +12,8 @@ using Args = std::span<const std::string_view>;
 int dubins_command(Args args);
 int solve_command(Args args);
 int bench_command(Args args);
+/// mission, add, remove, uav, routes, watch, verify, replay.
+int online_command(std::string_view cmd, Args args);
+const char* online_help();
 
 }  // namespace uavroute::cli

@@ -15,6 +15,10 @@ constexpr const char* kUsage =
     "commands:\n"
     "  dubins     shortest Dubins paths: lines 'x0 y0 th0 x1 y1 th1 r' on stdin,\n"
     "             'LENGTH WORD' on stdout\n"
+    "  solve      run one of the chapter's algorithms on a problem file\n"
+    "  bench      benchmarks: 'bench incremental', 'bench server'\n"
+    "  mission, add, remove, uav, routes, watch, verify, replay:\n"
+    "             talk to a running uavrouted ('uavroute routes --help')\n"
     "\n"
     "Run 'uavroute COMMAND --help' for a command's options.\n";
 
@@ -39,6 +43,10 @@ int main(int argc, char** argv) {
   if (cmd == "dubins") return uavroute::cli::dubins_command(rest);
   if (cmd == "solve") return uavroute::cli::solve_command(rest);
   if (cmd == "bench") return uavroute::cli::bench_command(rest);
+  for (const char* online :
+       {"mission", "add", "remove", "uav", "routes", "watch", "verify", "replay"}) {
+    if (cmd == online) return uavroute::cli::online_command(cmd, rest);
+  }
   std::fprintf(stderr, "uavroute: unknown command '%.*s'\n\n%s", static_cast<int>(cmd.size()),
                cmd.data(), kUsage);
   return 2;
