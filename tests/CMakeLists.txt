@@ -15,13 +15,14 @@ add_executable(uavroute_tests
   incremental/forest_test.cpp
   incremental/mission_test.cpp
   server/service_test.cpp
+  server/protocol_examples_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_server
   uavroute_oracles
   Catch2::Catch2
   uavroute_warnings)
 target_compile_definitions(uavroute_tests PRIVATE
-  UAVROUTE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  UAVROUTE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" UAVROUTE_DOCS="${PROJECT_SOURCE_DIR}/docs")
 catch_discover_tests(uavroute_tests)
 
 # Regenerates tests/data/dubins_reference.tsv from the geometric oracle.
