@@ -54,6 +54,7 @@ void Store::exec(const char* sql) {
 
 void Store::append(const std::string& mission, const std::string& method,
                    const std::string& params) {
+  std::lock_guard<std::mutex> g(lock_);
   sqlite3_reset(insert_);
   sqlite3_bind_text(insert_, 1, mission.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(insert_, 2, method.c_str(), -1, SQLITE_TRANSIENT);
@@ -64,6 +65,7 @@ void Store::append(const std::string& mission, const std::string& method,
 }
 
 void Store::delete_mission(const std::string& mission) {
+  std::lock_guard<std::mutex> g(lock_);
   sqlite3_stmt* st = nullptr;
   if (sqlite3_prepare_v2(db_, "DELETE FROM changes WHERE mission = ?", -1, &st, nullptr) !=
       SQLITE_OK) {
@@ -76,6 +78,7 @@ void Store::delete_mission(const std::string& mission) {
 }
 
 std::vector<StoredMission> Store::load() const {
+  std::lock_guard<std::mutex> g(lock_);
   sqlite3_stmt* st = nullptr;
   if (sqlite3_prepare_v2(db_, "SELECT seq, mission, method, params FROM changes ORDER BY seq", -1,
                          &st, nullptr) != SQLITE_OK) {

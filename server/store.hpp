@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ class Store {
 
  private:
   void exec(const char* sql);
+  // One connection and one prepared statement, shared by the worker
+  // threads: every use holds this lock (bind, step and reset are one unit).
+  mutable std::mutex lock_;
   sqlite3* db_ = nullptr;
   sqlite3_stmt* insert_ = nullptr;
 };

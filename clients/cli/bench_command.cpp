@@ -10,6 +10,10 @@
 #include <vector>
 
 #include "clients/cli/commands.hpp"
+#include "clients/client/client.hpp"
+
+#include <atomic>
+#include <thread>
 #include "core/routing.hpp"
 #include "incremental/mission.hpp"
 
@@ -161,6 +165,108 @@ int bench_incremental(Args args) {
   return check.ok ? 0 : 1;
 }
 
+constexpr const char* kServerHelp =
+    "usage: uavroute bench server [--server HOST:PORT] [--seconds S] [--destinations N]\n"
+    "\n"
+    "Load on a running uavrouted: for 1 and then 16 clients (each on one of four\n"
+    "missions of N destinations and 4 UAVs), every client adds a destination and\n"
+    "removes one in turn for S seconds (default 5), waiting for each reply.\n"
+    "Prints changes per second and latency percentiles for both runs.\n";
+
+int bench_server(Args args) {
+  std::string server = "127.0.0.1:7878";
+  std::size_t seconds = 5, n = 1000;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view a = args[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kServerHelp, stdout);
+      return 0;
+    }
+    if (a == "--server" && i + 1 < args.size()) {
+      server = std::string(args[++i]);
+    } else if (a == "--seconds" && i + 1 < args.size() && parse_size(args[i + 1], seconds)) {
+      ++i;
+    } else if (a == "--destinations" && i + 1 < args.size() && parse_size(args[i + 1], n)) {
+      ++i;
+    } else {
+      std::fprintf(stderr, "error: %.*s: bad option (see --help)\n", static_cast<int>(a.size()),
+                   a.data());
+      return 2;
+    }
+  }
+  try {
+    client::Client setup(server);
+    const std::string tag =
+        std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(0.0, 100.0 * std::sqrt(static_cast<double>(n)));
+    std::vector<std::string> missions;
+    for (int m = 0; m < 4; ++m) {
+      missions.push_back("bench-" + tag + "-" + std::to_string(m));
+      nlohmann::json uavs = nlohmann::json::array(), dests = nlohmann::json::array();
+      for (int k = 0; k < 4; ++k) {
+        uavs.push_back(
+            {{"id", "u" + std::to_string(k)}, {"x", u(rng)}, {"y", u(rng)}, {"turn_radius", 50}});
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        dests.push_back({{"id", "d" + std::to_string(k)}, {"x", u(rng)}, {"y", u(rng)}});
+      }
+      setup.call("mission.create",
+                 {{"mission", missions.back()}, {"uavs", uavs}, {"destinations", dests}});
+    }
+    std::printf("server %s, 4 missions of %zu destinations, %zu s a run\n", server.c_str(), n,
+                seconds);
+    std::printf("%-8s %14s %12s %12s %12s\n", "clients", "changes/s", "p50 (ms)", "p99 (ms)",
+                "max (ms)");
+    for (const std::size_t clients : {std::size_t{1}, std::size_t{16}}) {
+      std::vector<std::vector<double>> lat(clients);
+      std::atomic<bool> failed{false};
+      std::vector<std::thread> threads;
+      const auto stop_at = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+      for (std::size_t c = 0; c < clients; ++c) {
+        threads.emplace_back([&, c] {
+          try {
+            client::Client cl(server);
+            std::mt19937_64 r(100 + c);
+            const std::string& mission = missions[c % 4];
+            for (long i = 0; std::chrono::steady_clock::now() < stop_at; ++i) {
+              const std::string id = "c" + std::to_string(clients) + "-" + std::to_string(c) + "-" +
+                                     std::to_string(i / 2);
+              const auto t0 = Clock::now();
+              if (i % 2 == 0) {
+                cl.call("destinations.add",
+                        {{"mission", mission},
+                         {"destinations", {{{"id", id}, {"x", u(r)}, {"y", u(r)}}}}});
+              } else {
+                cl.call("destinations.remove", {{"mission", mission}, {"ids", {id}}});
+              }
+              lat[c].push_back(us_since(t0) / 1000.0);
+            }
+          } catch (const std::exception& e) {
+            std::fprintf(stderr, "client %zu: %s\n", c, e.what());
+            failed = true;
+          }
+        });
+      }
+      for (auto& t : threads)
+        t.join();
+      std::vector<double> all;
+      for (auto& l : lat)
+        all.insert(all.end(), l.begin(), l.end());
+      std::printf("%-8zu %14.0f %12.3f %12.3f %12.3f\n", clients,
+                  static_cast<double>(all.size()) / static_cast<double>(seconds),
+                  quantile(all, 0.5), quantile(all, 0.99), quantile(all, 1.0));
+      if (failed) return 1;
+    }
+    for (const auto& m : missions)
+      setup.call("mission.delete", {{"mission", m}});
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+}
+
 }  // namespace
 
 int bench_command(Args args) {
@@ -169,7 +275,8 @@ int bench_command(Args args) {
     return args.empty() ? 2 : 0;
   }
   if (args[0] == "incremental") return bench_incremental(Args(args.data() + 1, args.size() - 1));
-  std::fprintf(stderr, "error: unknown benchmark '%.*s' (known: incremental)\n",
+  if (args[0] == "server") return bench_server(Args(args.data() + 1, args.size() - 1));
+  std::fprintf(stderr, "error: unknown benchmark '%.*s' (known: incremental, server)\n",
                static_cast<int>(args[0].size()), args[0].data());
   return 2;
 }
