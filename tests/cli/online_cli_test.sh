@@ -13,9 +13,13 @@ server=$(sed -n 's/^listening on //p' "$out")
 "$uavroute" replay "$scenario" --speed 0 --server "$server" > "$data/replay.txt"
 grep -q "162/162 changes applied" "$data/replay.txt"
 grep -q "^verify: ok" "$data/replay.txt"
-"$uavroute" routes demo --json --server "$server" | grep -q '"lower_bound"'
-"$uavroute" add demo extra 10 10 --server "$server" | grep -q "routes changed"
-"$uavroute" verify demo --server "$server" | grep -q "^verify: ok"
+# Outputs go to files first: grep -q on a pipe would close it early (SIGPIPE).
+"$uavroute" routes demo --json --server "$server" > "$data/routes.json"
+grep -q '"lower_bound"' "$data/routes.json"
+"$uavroute" add demo extra 10 10 --server "$server" > "$data/add.txt"
+grep -q "routes changed" "$data/add.txt"
+"$uavroute" verify demo --server "$server" > "$data/verify.txt"
+grep -q "^verify: ok" "$data/verify.txt"
 if "$uavroute" routes ghost --server "$server" 2> "$data/err.txt"; then exit 1; fi
 grep -q "no mission 'ghost'" "$data/err.txt"
 ("$uavroute" watch demo --count 1 --timeout 5 --server "$server" > "$data/watch.txt") &
