@@ -84,6 +84,10 @@ void Session::process_next() {
     busy_ = true;
     asio::post(workers_, [self = shared_from_this(), line = std::move(line)] {
       std::string out = handle_line(self->service_, line, self);
+      if (out.find("\"error\"") != std::string::npos) {
+        // One log line per failed request (a batch may hold several errors).
+        spdlog::info("{}: request failed: {}", self->peer_, out.substr(0, 300));
+      }
       asio::post(self->strand_, [self, out = std::move(out)]() mutable {
         self->busy_ = false;
         if (!out.empty()) self->enqueue(std::move(out));
