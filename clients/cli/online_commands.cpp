@@ -277,7 +277,19 @@ int online_command(std::string_view cmd, Args args) {
                              : -1;
       const double timeout =
           p.options.count("--timeout") ? number(p.options.at("--timeout"), "--timeout") : 1e9;
-      c.call("mission.subscribe", {{"mission", w[1]}});
+      // A mission that does not exist yet is waited for (a replay may be
+      // about to create it).
+      for (bool told = false;;) {
+        try {
+          c.call("mission.subscribe", {{"mission", w[1]}});
+          break;
+        } catch (const client::RpcError& e) {
+          if (e.code() != -32001) throw;
+          if (!told) std::printf("waiting for mission %s\n", w[1].c_str()), told = true;
+          std::fflush(stdout);
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        }
+      }
       std::printf("watching %s\n", w[1].c_str());
       std::fflush(stdout);
       for (long seen = 0; count < 0 || seen < count; ++seen) {
