@@ -7,58 +7,18 @@
 
 #include "core/error.hpp"
 #include "core/geometry.hpp"
+#include "server/json_fields.hpp"
 
 namespace uavroute::cli {
 
-namespace {
-
 using nlohmann::json;
-
-[[noreturn]] void bad(const std::string& field, const std::string& reason) {
-  throw Error(Errc::invalid_argument, field, reason);
-}
-
-void only_fields(const json& j, const std::string& where, std::set<std::string> allowed) {
-  if (!j.is_object()) bad(where, "expected an object");
-  for (const auto& [key, value] : j.items()) {
-    if (!allowed.count(key)) bad(where + "." + key, "unknown field");
-  }
-}
-
-double number(const json& j, const std::string& where, const char* key,
-              std::optional<double> fallback = std::nullopt) {
-  const std::string field = where + "." + key;
-  if (!j.contains(key)) {
-    if (fallback) return *fallback;
-    bad(field, "missing");
-  }
-  const json& v = j.at(key);
-  if (!v.is_number()) bad(field, "expected a number");
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw Error(Errc::non_finite, field, "must be a finite number");
-  return x;
-}
-
-std::string text(const json& j, const std::string& where, const char* key) {
-  const std::string field = where + "." + key;
-  if (!j.contains(key)) bad(field, "missing");
-  if (!j.at(key).is_string()) bad(field, "expected a string");
-  return j.at(key).get<std::string>();
-}
-
-const json& array(const json& j, const char* key) {
-  static const json empty = json::array();
-  if (!j.contains(key)) return empty;
-  if (!j.at(key).is_array()) bad(key, "expected an array");
-  return j.at(key);
-}
-
-}  // namespace
+using namespace json_fields;
 
 Problem problem_from_json(const json& j) {
-  only_fields(j, "problem", {"uavs", "destinations", "terminals", "max_uavs"});
+  if (!j.is_object()) bad("problem", "expected an object");
+  only_fields(j, "", {"uavs", "destinations", "terminals", "max_uavs"});
   Problem p;
-  const json& uavs = array(j, "uavs");
+  const json& uavs = array(j, "", "uavs");
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     const std::string w = "uavs[" + std::to_string(i) + "]";
     const json& u = uavs[i];
@@ -78,7 +38,7 @@ Problem problem_from_json(const json& j) {
   }
   // Destinations and terminals are both an id and a point.
   auto points = [&](const char* key, auto& out) {
-    const json& items = array(j, key);
+    const json& items = array(j, "", key);
     for (std::size_t i = 0; i < items.size(); ++i) {
       const std::string w = std::string(key) + "[" + std::to_string(i) + "]";
       only_fields(items[i], w, {"id", "x", "y"});
