@@ -188,23 +188,33 @@ ChangeResult Mission::add_destinations(const std::vector<Destination>& destinati
   return commit(refresh(std::move(owners), false));
 }
 
-ChangeResult Mission::remove_destinations(const std::vector<std::string>& ids) {
-  if (ids.empty()) return {version_, {}};  // nothing to do: no new version
-  require_unique(ids, "ids");
+void Mission::require_known_destinations(const std::vector<std::string>& ids,
+                                         const char* list) const {
+  require_unique(ids, list);
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (!dest_by_id_.count(ids[i])) {
-      throw Error(Errc::unknown_id, "ids[" + std::to_string(i) + "]",
+      throw Error(Errc::unknown_id, std::string(list) + "[" + std::to_string(i) + "]",
                   "no destination '" + ids[i] + "'");
     }
   }
-  std::vector<VertexId> owners;
+}
+
+void Mission::drop_destinations(const std::vector<std::string>& ids,
+                                std::vector<VertexId>& owners) {
   for (const std::string& id : ids) {
     const VertexId v = dest_by_id_.at(id).vertex;
-    owners.push_back(forest_.owner(v));
+    owners.push_back(forest_.owner(v));  // its old tree changes
     forest_.remove(v);
     dest_by_id_.erase(id);
     collect_touched(owners);
   }
+}
+
+ChangeResult Mission::remove_destinations(const std::vector<std::string>& ids) {
+  if (ids.empty()) return {version_, {}};  // nothing to do: no new version
+  require_known_destinations(ids, "ids");
+  std::vector<VertexId> owners;
+  drop_destinations(ids, owners);
   return commit(refresh(std::move(owners), false));
 }
 
@@ -249,21 +259,9 @@ ChangeResult Mission::update_uav(const std::string& id, const Pose& pose,
                                  const std::vector<std::string>& visited) {
   uav_state(id, "uav.id");
   require_finite(pose, "uav");
-  require_unique(visited, "visited");
-  for (std::size_t i = 0; i < visited.size(); ++i) {
-    if (!dest_by_id_.count(visited[i])) {
-      throw Error(Errc::unknown_id, "visited[" + std::to_string(i) + "]",
-                  "no destination '" + visited[i] + "'");
-    }
-  }
+  require_known_destinations(visited, "visited");
   std::vector<VertexId> owners;
-  for (const std::string& d : visited) {
-    const VertexId v = dest_by_id_.at(d).vertex;
-    owners.push_back(forest_.owner(v));
-    forest_.remove(v);
-    dest_by_id_.erase(d);
-    collect_touched(owners);
-  }
+  drop_destinations(visited, owners);
   UavState& u = uav_by_id_.at(id);
   u.uav.pose = pose;
   if (distance(pose.point(), u.anchor) >= options_.coalesce_distance) {

@@ -128,6 +128,8 @@ class Mission {
   void require_new_id(const std::string& id, const std::string& field,
                       const std::vector<std::string>& batch) const;
   UavState& uav_state(const std::string& id, const std::string& field);
+  void require_known_destinations(const std::vector<std::string>& ids, const char* list) const;
+  void drop_destinations(const std::vector<std::string>& ids, std::vector<VertexId>& owners);
   void collect_touched(std::vector<VertexId>& owners) const;
   // Recomputes the routes of these UAVs (by vertex) and returns their ids.
   std::vector<std::string> refresh(std::vector<VertexId> owners, bool force_all_legs_of_first);
