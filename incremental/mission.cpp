@@ -147,7 +147,7 @@ bool Mission::refresh_uav(UavState& u, bool pose_changed) {
   return pose_changed || sequence_changed || u.length != old_length;
 }
 
-std::vector<std::string> Mission::refresh(std::vector<VertexId> owners, bool) {
+std::vector<std::string> Mission::refresh(std::vector<VertexId> owners) {
   std::sort(owners.begin(), owners.end());
   owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
   std::vector<std::string> changed;
@@ -185,7 +185,7 @@ ChangeResult Mission::add_destinations(const std::vector<Destination>& destinati
     dest_by_id_.emplace(d.id, DestState{d, v});
     collect_touched(owners);
   }
-  return commit(refresh(std::move(owners), false));
+  return commit(refresh(std::move(owners)));
 }
 
 void Mission::require_known_destinations(const std::vector<std::string>& ids,
@@ -215,7 +215,7 @@ ChangeResult Mission::remove_destinations(const std::vector<std::string>& ids) {
   require_known_destinations(ids, "ids");
   std::vector<VertexId> owners;
   drop_destinations(ids, owners);
-  return commit(refresh(std::move(owners), false));
+  return commit(refresh(std::move(owners)));
 }
 
 ChangeResult Mission::add_uav(const Uav& uav) {
@@ -234,7 +234,7 @@ ChangeResult Mission::add_uav(const Uav& uav) {
   uav_order_.push_back(uav.id);
   std::vector<VertexId> owners{v};
   collect_touched(owners);
-  auto changed = refresh(std::move(owners), false);
+  auto changed = refresh(std::move(owners));
   changed.push_back(uav.id);  // a new UAV always has a (possibly empty) new route
   return commit(std::move(changed));
 }
@@ -250,7 +250,7 @@ ChangeResult Mission::remove_uav(const std::string& id) {
   uav_order_.erase(std::find(uav_order_.begin(), uav_order_.end(), id));
   std::vector<VertexId> owners;
   collect_touched(owners);
-  auto changed = refresh(std::move(owners), false);
+  auto changed = refresh(std::move(owners));
   changed.push_back(id);
   return commit(std::move(changed));
 }
@@ -276,7 +276,7 @@ ChangeResult Mission::update_uav(const std::string& id, const Pose& pose,
     u.vertex = fresh;
     u.anchor = pose.point();
   }
-  auto changed = refresh(std::move(owners), false);
+  auto changed = refresh(std::move(owners));
   // Its first leg starts from the new pose, and every later heading with it.
   refresh_uav(u, true);
   changed.push_back(id);

@@ -132,7 +132,7 @@ class Mission {
   void drop_destinations(const std::vector<std::string>& ids, std::vector<VertexId>& owners);
   void collect_touched(std::vector<VertexId>& owners) const;
   // Recomputes the routes of these UAVs (by vertex) and returns their ids.
-  std::vector<std::string> refresh(std::vector<VertexId> owners, bool force_all_legs_of_first);
+  std::vector<std::string> refresh(std::vector<VertexId> owners);
   // Returns whether the route changed.
   bool refresh_uav(UavState& u, bool pose_changed);
   ChangeResult commit(std::vector<std::string> changed);
