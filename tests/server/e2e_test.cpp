@@ -275,17 +275,22 @@ TEST_CASE("e2e: a subscriber that stops reading cannot stall the server", "[e2e]
   Client c(server.address());
   // One UAV with many destinations: every notification carries its route.
   json dests = json::array();
-  for (int i = 0; i < 2000; ++i) dests.push_back({{"id", "d" + std::to_string(i)}, {"x", i % 50 * 40}, {"y", i / 50 * 40}});
-  c.call("mission.create", {{"mission", "m"}, {"uavs", {{{"id", "u"}, {"x", 0}, {"y", 0}, {"turn_radius", 10}}}}, {"destinations", dests}});
+  for (int i = 0; i < 2000; ++i)
+    dests.push_back({{"id", "d" + std::to_string(i)}, {"x", i % 50 * 40}, {"y", i / 50 * 40}});
+  c.call("mission.create", {{"mission", "m"},
+                            {"uavs", {{{"id", "u"}, {"x", 0}, {"y", 0}, {"turn_radius", 10}}}},
+                            {"destinations", dests}});
   // The slow subscriber: subscribes, then never reads again.
   Client slow(server.address());
   slow.call("mission.subscribe", {{"mission", "m"}});
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < 400; ++i) {
     const std::string id = "x" + std::to_string(i);
-    c.call("destinations.add", {{"mission", "m"}, {"destinations", {{{"id", id}, {"x", 5.5 * i}, {"y", -7.0}}}}});
+    c.call("destinations.add",
+           {{"mission", "m"}, {"destinations", {{{"id", id}, {"x", 5.5 * i}, {"y", -7.0}}}}});
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   CHECK(seconds < 60.0);  // the writer was never blocked by the reader
   // The server dropped the slow connection: its stats say one connection.
   for (int i = 0; i < 50 && c.call("server.stats")["connections"] != 1; ++i) {
