@@ -208,7 +208,13 @@ TEST_CASE("e2e: kill -9 during a stream loses nothing acknowledged", "[e2e][dura
   for (const auto& id : acked)
     REQUIRE(restored.count(id) == 1);
   restored.erase(in_flight);
-  CHECK(restored == acked);
+  std::vector<std::string> extra;
+  for (const auto& id : restored) {
+    if (!acked.count(id)) extra.push_back(id);
+  }
+  INFO("in flight " << in_flight << "; restored but never acknowledged: " << extra.size()
+                    << (extra.empty() ? "" : " e.g. " + extra.front()));
+  CHECK(extra.empty());
   CHECK(c.call("mission.verify", {{"mission", "m"}})["ok"] == true);
   std::filesystem::remove_all(dir);
 }
