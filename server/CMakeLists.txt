@@ -9,7 +9,7 @@ add_library(uavroute_server STATIC
 )
 target_include_directories(uavroute_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavroute_server
-  PUBLIC uavroute_incremental nlohmann_json::nlohmann_json SQLite::SQLite3
+  PUBLIC uavroute_incremental nlohmann_json::nlohmann_json SQLite::SQLite3 spdlog::spdlog
   PRIVATE uavroute_warnings)
 
 add_executable(uavrouted uavrouted.cpp session.cpp)

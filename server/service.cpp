@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include <spdlog/spdlog.h>
+
 #include "core/error.hpp"
 #include "server/codec.hpp"
 #include "server/json_fields.hpp"
@@ -245,7 +247,13 @@ json Service::call(const std::string& method, const json& raw_params,
   }
   if (method == "mission.verify") {
     only_fields(p, "", {"mission"});
-    json out = verify_to_json(m.verify());
+    const VerifyReport report = m.verify();
+    if (!report.ok) {
+      // Never kept silently: the rebuilt state has replaced the incremental one.
+      spdlog::error("mission '{}' failed verification ({}); the rebuilt state replaced it", name,
+                    report.detail);
+    }
+    json out = verify_to_json(report);
     out["mission"] = name;
     out["version"] = m.version();
     return out;
