@@ -12,6 +12,7 @@ add_executable(uavroute_tests
   core/mst_test.cpp
   core/tour_test.cpp
   core/routing_test.cpp
+  core/local_search_test.cpp
   incremental/forest_test.cpp
   incremental/mission_test.cpp
   server/service_test.cpp

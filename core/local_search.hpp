@@ -1,0 +1,32 @@
+// Tour improvement by local search: 2-opt and Or-opt with neighbour lists
+// and don't-look bits (Bentley, 1992), for a single closed tour or a path
+// with fixed ends. Never makes a tour longer; keeps it a permutation.
+//
+// Complexity: each pass tries O(n · k) moves (k neighbours); an accepted
+// 2-opt reverses the shorter side of the tour, O(n) worst case. Neighbour
+// lists: the k nearest (brute force, O(n²) once) up to 5,000 points, the
+// Delaunay neighbours beyond.
+#pragma once
+
+#include <vector>
+
+#include "core/tour.hpp"
+#include "core/types.hpp"
+
+namespace uavroute {
+
+struct LocalSearchOptions {
+  std::size_t neighbours = 10;
+  double time_limit_ms = 1e9;  // stop improving after this long (the tour stays valid)
+};
+
+/// Improves a closed tour over `points` (tour[0] stays first).
+Tour improve_tour(const std::vector<Point>& points, Tour tour,
+                  const LocalSearchOptions& options = {});
+
+/// Improves an open path over `points` from tour.front() to tour.back()
+/// (both ends fixed).
+Tour improve_path(const std::vector<Point>& points, Tour path,
+                  const LocalSearchOptions& options = {});
+
+}  // namespace uavroute
