@@ -11,6 +11,7 @@ add_library(uavroute_core STATIC
   problem.cpp
   routing.cpp
   local_search.cpp
+  headings.cpp
 )
 # LEMON 1.3 needs std::allocator::construct, which C++20 removed: its one
 # translation unit is C++17 (the later -std flag wins).

@@ -61,7 +61,7 @@ Length path_lower_bound(Point start, const std::vector<Point>& points, Point end
   const CostFn cost = [&](VertexId a, VertexId b) { return distance(all[a], all[b]); };
   const std::size_t n = all.size();
   const int iterations = static_cast<int>(
-      std::clamp<double>(2e8 / (static_cast<double>(n) * static_cast<double>(n)), 30, 1000));
+      std::clamp<double>(2.5e7 / (static_cast<double>(n) * static_cast<double>(n)), 30, 1000));
   const auto hk = held_karp_bound(n, cost, known_path + closing, iterations);
   return std::max(0.0, hk.bound - closing);
 }
@@ -668,6 +668,123 @@ Solution solve_cf(const Problem& problem) {
   }
   s.cost = sum_lengths(s.routes);
   s.lower_bound = weight;
+  return s;
+}
+
+}  // namespace uavroute
+
+// ---------------------------------------------------------------------------
+// The best routes uavroute knows (beyond the chapter's guarantees).
+#include "core/headings.hpp"
+#include "core/local_search.hpp"
+
+namespace uavroute {
+
+namespace {
+
+// The alternating algorithm's headings for a visiting order: outgoing edge
+// at odd positions (1-based), incoming edge at even ones.
+std::vector<std::vector<Angle>> alternating_headings(Point start, const std::vector<Point>& pts,
+                                                     Point end) {
+  std::vector<Point> q{start};
+  q.insert(q.end(), pts.begin(), pts.end());
+  q.push_back(end);
+  std::vector<std::vector<Angle>> out(pts.size());
+  for (std::size_t k = 1; k <= pts.size(); ++k) {
+    const Point a = (k % 2 == 1) ? q[k] : q[k - 1];
+    const Point b = (k % 2 == 1) ? q[k + 1] : q[k];
+    if (!(a == b)) out[k - 1].push_back(mod2pi(std::atan2(b.y - a.y, b.x - a.x)));
+  }
+  return out;
+}
+
+// A route for UAV u through `seq` to `end`: headings by DP with the
+// alternating headings among the candidates (so never longer than them).
+Route build_route(const Problem& problem, std::size_t u, const std::vector<std::size_t>& seq,
+                  Point end, int k) {
+  const Uav& uav = problem.uavs[u];
+  if (uav.turn_radius <= 0.0) return fly_free_headings(problem, u, seq, end, false);
+  std::vector<Point> pts;
+  for (std::size_t d : seq) pts.push_back(problem.destinations[d].at);
+  const HeadingPlan plan = plan_headings(uav.pose, pts, end, uav.turn_radius, k,
+                                         alternating_headings(uav.pose.point(), pts, end));
+  Route r;
+  r.uav = u;
+  r.sequence = seq;
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    Leg leg;
+    leg.to = i < seq.size() ? seq[i] : Leg::kEnd;
+    leg.word = plan.legs[i].word();
+    leg.length = plan.legs[i].length();
+    leg.arrival_heading = i < seq.size() ? plan.headings[i] : plan.legs[i].end().heading;
+    r.length += leg.length;
+    r.legs.push_back(leg);
+  }
+  return r;
+}
+
+// The visiting order improved by 2-opt/Or-opt on the path start → seq → end.
+std::vector<std::size_t> improve_sequence(const Problem& problem, std::size_t u,
+                                          const std::vector<std::size_t>& seq, Point end,
+                                          double ms) {
+  std::vector<Point> pts{problem.uavs[u].pose.point()};
+  for (std::size_t d : seq) pts.push_back(problem.destinations[d].at);
+  pts.push_back(end);
+  Tour path(pts.size());
+  for (std::size_t i = 0; i < path.size(); ++i) path[i] = i;
+  LocalSearchOptions o;
+  o.time_limit_ms = ms;
+  path = improve_path(pts, path, o);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) out.push_back(seq[path[i] - 1]);
+  return out;
+}
+
+}  // namespace
+
+Solution solve_best(const Problem& problem, const BestOptions& options) {
+  validate(problem);
+  require_some_uav(problem, "best");
+  Solution s;
+  s.algorithm = "best";
+  if (problem.uavs.size() == 1) {
+    const Uav& u = problem.uavs[0];
+    const auto dests = destination_points(problem);
+    const Point home = u.home_pose().point();
+    std::vector<Point> pts{u.pose.point()};
+    pts.insert(pts.end(), dests.begin(), dests.end());
+    const CostFn cost = [&](VertexId a, VertexId b) { return distance(pts[a], pts[b]); };
+    Tour tour = christofides_tour(pts, 0);
+    LocalSearchOptions o;
+    o.time_limit_ms = options.search_ms;
+    std::vector<std::size_t> seq;
+    if (home == u.pose.point()) {
+      tour = improve_tour(pts, tour, o);
+      for (std::size_t i = 1; i < tour.size(); ++i) seq.push_back(tour[i] - 1);
+    } else {
+      for (std::size_t i = 1; i < tour.size(); ++i) seq.push_back(tour[i] - 1);
+      seq = improve_sequence(problem, 0, seq, home, options.search_ms);
+    }
+    s.routes.push_back(build_route(problem, 0, seq, home, options.headings));
+    // Never worse than the chapter's algorithm for one Dubins vehicle.
+    const Solution alt = solve_alternating(problem);
+    if (alt.cost < s.routes[0].length) s.routes[0] = alt.routes[0];
+    s.cost = sum_lengths(s.routes);
+    s.lower_bound = path_lower_bound(u.pose.point(), dests, home, s.cost);
+    (void)cost;
+    return s;
+  }
+  const Solution mva = solve_mva(problem);
+  const double per_route = options.search_ms / static_cast<double>(std::max<std::size_t>(1, mva.routes.size()));
+  for (const Route& r : mva.routes) {
+    const Point home = problem.uavs[r.uav].home_pose().point();
+    const auto seq = improve_sequence(problem, r.uav, r.sequence, home, per_route);
+    Route better = build_route(problem, r.uav, seq, home, options.headings);
+    // MVA's own route is the guarantee: serve it when it is not beaten.
+    s.routes.push_back(better.length < r.length ? better : r);
+  }
+  s.cost = sum_lengths(s.routes);
+  s.lower_bound = mva.lower_bound;
   return s;
 }
 

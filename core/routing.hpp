@@ -31,6 +31,17 @@ Solution solve_ct(const Problem& problem);
 Solution solve_cf(const Problem& problem);
 Solution solve_sdtsp(const Problem& problem);
 
+struct BestOptions {
+  int headings = 16;             // k, per destination, for the heading DP
+  double search_ms = 400.0;  // time for local search, split over the routes
+};
+/// The best routes uavroute knows: for one UAV, a Christofides tour
+/// improved by 2-opt/Or-opt, with headings by dynamic programming (and the
+/// alternating algorithm's routes when those are shorter); for m UAVs, the
+/// MVA allocation with each route improved the same way, never worse than
+/// MVA's own route. Lower bound: Held–Karp for one UAV, the forest for m.
+Solution solve_best(const Problem& problem, const BestOptions& options = {});
+
 /// The MVA spanning forest: vertices are UAVs 0 .. m-1 then destinations
 /// m .. m+n-1; UAVs are joined to a virtual root at zero cost, so each
 /// destination hangs in exactly one UAV's tree. Returns the non-root edges

@@ -10,6 +10,13 @@
 #include <vector>
 
 #include "clients/cli/commands.hpp"
+#include "clients/cli/problem_json.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
 #include "clients/client/client.hpp"
 
 #include <atomic>
@@ -267,6 +274,115 @@ int bench_server(Args args) {
   }
 }
 
+constexpr const char* kQualityHelp =
+    "usage: uavroute bench quality [--tsplib DIR] [--max-cities N]\n"
+    "\n"
+    "Route quality, one row per case:\n"
+    "  - TSPLIB instances in DIR (optima from DIR/README.md), one UAV at the first\n"
+    "    city, r = 0: 'best' against the optimum (TSPLIB rounding) and its time;\n"
+    "  - m = 2, 3, 5, 7 UAVs at the first city of eil51, berlin52, eil76, rat99:\n"
+    "    MVA and best against the forest bound;\n"
+    "  - Dubins sets with mean nearest-neighbour spacing about 1, 2 and 4 r:\n"
+    "    best against the alternating algorithm (one UAV) and MVA (four UAVs).\n";
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+int bench_quality(Args args) {
+  std::string dir = "../shared/instances/tsplib";
+  std::size_t max_cities = 1002;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--help" || args[i] == "-h") {
+      std::fputs(kQualityHelp, stdout);
+      return 0;
+    }
+    if (args[i] == "--tsplib" && i + 1 < args.size()) {
+      dir = std::string(args[++i]);
+    } else if (args[i] == "--max-cities" && i + 1 < args.size() && parse_size(args[i + 1], max_cities)) {
+      ++i;
+    } else {
+      std::fprintf(stderr, "error: %.*s: bad option (see --help)\n", static_cast<int>(args[i].size()), args[i].data());
+      return 2;
+    }
+  }
+  // Optima: the README's table rows "| name | cities | optimum |".
+  std::map<std::string, std::pair<long, long>> optima;
+  const std::string readme = slurp(dir + "/README.md");
+  const std::regex row(R"(\|\s*([a-zA-Z0-9]+)\s*\|\s*([0-9]+)\s*\|\s*([0-9]+)\s*\|)");
+  for (auto it = std::sregex_iterator(readme.begin(), readme.end(), row); it != std::sregex_iterator(); ++it) {
+    optima[(*it)[1]] = {std::stol((*it)[2]), std::stol((*it)[3])};
+  }
+  if (optima.empty()) {
+    std::fprintf(stderr, "error: --tsplib: no optima table in %s/README.md\n", dir.c_str());
+    return 2;
+  }
+  std::printf("## One UAV, r = 0: best vs the TSPLIB optimum\n\n");
+  std::printf("| instance | cities | optimum | best | above optimum | time (ms) |\n|---|---|---|---|---|---|\n");
+  double worst = 0.0;
+  for (const auto& [name, info] : optima) {
+    if (static_cast<std::size_t>(info.first) > max_cities) continue;
+    const std::string path = dir + "/" + name + ".tsp";
+    if (!std::filesystem::exists(path)) continue;
+    const Problem p = problem_from_tsplib(slurp(path));
+    const auto t0 = Clock::now();
+    const Solution s = solve_best(p);
+    const double ms = us_since(t0) / 1000.0;
+    const long long len = tsplib_length(p, s);
+    const double above = 100.0 * (static_cast<double>(len) / static_cast<double>(info.second) - 1.0);
+    worst = std::max(worst, above);
+    std::printf("| %s | %ld | %ld | %lld | %.2f%% | %.0f |\n", name.c_str(), info.first, info.second, len, above, ms);
+    std::fflush(stdout);
+  }
+  std::printf("\nworst: %.2f%% above optimal\n\n", worst);
+  std::printf("## m UAVs at the first city (r = 0): cost vs the forest bound\n\n");
+  std::printf("| instance | m | MVA | best | forest bound | best / bound |\n|---|---|---|---|---|---|\n");
+  for (const char* name : {"eil51", "berlin52", "eil76", "rat99"}) {
+    const std::string path = dir + "/" + name + ".tsp";
+    if (!std::filesystem::exists(path)) continue;
+    const Problem base = problem_from_tsplib(slurp(path));
+    for (int m : {2, 3, 5, 7}) {
+      Problem p = base;
+      for (int k = 1; k < m; ++k) {
+        Uav extra = base.uavs[0];
+        extra.id = "uav" + std::to_string(k);
+        p.uavs.push_back(extra);
+      }
+      const Solution mva = solve_mva(p);
+      const Solution best = solve_best(p);
+      std::printf("| %s | %d | %.1f | %.1f | %.1f | %.3f |\n", name, m, mva.cost, best.cost,
+                  best.lower_bound, best.cost / best.lower_bound);
+    }
+  }
+  std::printf("\n## Dubins: spacing vs r, best vs the chapter's algorithms\n\n");
+  std::printf("| spacing / r | UAVs | destinations | chapter (alternating or MVA) | best | shorter by | lower bound |\n|---|---|---|---|---|---|---|\n");
+  for (const double spacing : {1.0, 2.0, 4.0}) {
+    for (const std::size_t m : {std::size_t{1}, std::size_t{4}}) {
+      // 200 points uniform in a square: mean nearest-neighbour spacing is
+      // about 0.5 · side / √n, so r = that / spacing.
+      std::mt19937_64 rng(static_cast<std::uint64_t>(spacing * 10) + m);
+      const std::size_t n = 200;
+      const double side = 10000.0;
+      std::uniform_real_distribution<double> u(0.0, side);
+      const double r = 0.5 * side / std::sqrt(static_cast<double>(n)) / spacing;
+      Problem p;
+      for (std::size_t k = 0; k < m; ++k) {
+        p.uavs.push_back({"u" + std::to_string(k), {u(rng), u(rng), 0.0}, r, 0.0, std::nullopt});
+      }
+      for (std::size_t k = 0; k < n; ++k) p.destinations.push_back({"d" + std::to_string(k), {u(rng), u(rng)}});
+      const Solution chapter = m == 1 ? solve_alternating(p) : solve_mva(p);
+      const Solution best = solve_best(p);
+      std::printf("| %.0f | %zu | %zu | %.0f | %.0f | %.1f%% | %.0f |\n", spacing, m, n, chapter.cost,
+                  best.cost, 100.0 * (1.0 - best.cost / chapter.cost), best.lower_bound);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int bench_command(Args args) {
@@ -276,7 +392,8 @@ int bench_command(Args args) {
   }
   if (args[0] == "incremental") return bench_incremental(Args(args.data() + 1, args.size() - 1));
   if (args[0] == "server") return bench_server(Args(args.data() + 1, args.size() - 1));
-  std::fprintf(stderr, "error: unknown benchmark '%.*s' (known: incremental, server)\n",
+  if (args[0] == "quality") return bench_quality(Args(args.data() + 1, args.size() - 1));
+  std::fprintf(stderr, "error: unknown benchmark '%.*s' (known: incremental, server, quality)\n",
                static_cast<int>(args[0].size()), args[0].data());
   return 2;
 }

@@ -30,6 +30,8 @@ constexpr const char* kHelp =
     "  ct             at most max_uavs UAVs, each returning home, algorithm CT\n"
     "  cf             each UAV from its start to its own terminal, algorithm CF\n"
     "  sdtsp          one depot, fixed cost per UAV used, Rao's transformation\n"
+    "  best           the best routes known: local search and heading DP on top\n"
+    "                 of Christofides (one UAV) or MVA (m UAVs), never worse\n"
     "\n"
     "--tsplib FILE reads a TSPLIB EUC_2D instance as one UAV at the first city\n"
     "and adds tsplib_length (TSPLIB rounding) to the output.\n"
@@ -43,7 +45,8 @@ const std::map<std::string, std::function<Solution(const Problem&)>>& algorithms
       {"mva", solve_mva},
       {"ct", solve_ct},
       {"cf", solve_cf},
-      {"sdtsp", solve_sdtsp}};
+      {"sdtsp", solve_sdtsp},
+      {"best", [](const Problem& p) { return solve_best(p); }}};
   return table;
 }
 

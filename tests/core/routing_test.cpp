@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/geometry.hpp"
+#include "core/headings.hpp"
 #include "core/routing.hpp"
 #include "tests/oracle/exact.hpp"
 
@@ -422,5 +423,65 @@ TEST_CASE("routing: alternating, every other leg straight", "[routing]") {
     const double dubins_legs = static_cast<double>(r.legs.size()) - straight;
     INFO("trial " << trial);
     CHECK(s.cost <= euclid_len + dubins_legs * 2.658 * kPi * p.uavs[0].turn_radius + 1e-9);
+  }
+}
+
+TEST_CASE("routing: best is valid and never worse than the chapter's routes", "[routing][best]") {
+  std::mt19937_64 rng(71);
+  std::uniform_real_distribution<double> rr(5.0, 60.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::size_t m = 1 + trial % 3;
+    Problem p = random_problem(rng, m, static_cast<std::size_t>(trial % 12), trial % 3);
+    for (auto& u : p.uavs) u.turn_radius = trial % 5 == 0 ? 0.0 : rr(rng);
+    const Solution best = solve_best(p);
+    INFO("trial " << trial);
+    check_valid(p, best);
+    if (m == 1) {
+      CHECK(best.cost <= solve_alternating(p).cost + 1e-9);
+    } else {
+      CHECK(best.cost <= solve_mva(p).cost + 1e-9);
+      CHECK(best.lower_bound == Approx(solve_mva(p).lower_bound));
+    }
+  }
+}
+
+TEST_CASE("headings: DP with the alternating headings among its candidates", "[routing][headings]") {
+  // With the alternating algorithm's headings in the candidate set, the DP
+  // is never longer than flying those headings on the same order.
+  std::mt19937_64 rng(73);
+  std::uniform_real_distribution<double> u(0.0, 300.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const double r = 10.0 + trial % 30;
+    const Pose start{u(rng), u(rng), 0.3};
+    std::vector<Point> pts(3 + trial % 10);
+    for (auto& q : pts) q = {u(rng), u(rng)};
+    const Point end = start.point();
+    // The alternating headings by hand, and the flight with them.
+    std::vector<Point> q{start.point()};
+    q.insert(q.end(), pts.begin(), pts.end());
+    q.push_back(end);
+    std::vector<std::vector<Angle>> extra(pts.size());
+    std::vector<Angle> alt(pts.size());
+    for (std::size_t k = 1; k <= pts.size(); ++k) {
+      const Point a = k % 2 == 1 ? q[k] : q[k - 1];
+      const Point b = k % 2 == 1 ? q[k + 1] : q[k];
+      alt[k - 1] = mod2pi(std::atan2(b.y - a.y, b.x - a.x));
+      extra[k - 1] = {alt[k - 1]};
+    }
+    double fixed = 0.0;
+    Pose pose = start;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Pose goal{pts[i].x, pts[i].y, alt[i]};
+      fixed += dubins_distance(pose, goal, r);
+      pose = goal;
+    }
+    fixed += dubins_to_point(pose, end, r).length();
+    const HeadingPlan plan = plan_headings(start, pts, end, r, 8, extra);
+    INFO("trial " << trial);
+    CHECK(plan.length <= fixed + 1e-9);
+    // The plan's legs really fly its headings.
+    double sum = 0.0;
+    for (const auto& leg : plan.legs) sum += leg.length();
+    CHECK(sum == Approx(plan.length).epsilon(1e-12));
   }
 }
