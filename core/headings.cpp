@@ -25,7 +25,8 @@ HeadingPlan plan_headings(const Pose& start, const std::vector<Point>& points, P
   // Candidate headings per layer.
   std::vector<std::vector<Angle>> cand(n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int j = 0; j < k; ++j) cand[i].push_back(kTwoPi * j / k);
+    for (int j = 0; j < k; ++j)
+      cand[i].push_back(kTwoPi * j / k);
     if (!extra.empty()) cand[i].insert(cand[i].end(), extra[i].begin(), extra[i].end());
   }
   const double inf = std::numeric_limits<double>::infinity();

@@ -12,7 +12,7 @@
 namespace uavroute {
 
 struct HeadingPlan {
-  std::vector<Angle> headings;  // the arrival heading at each point
+  std::vector<Angle> headings;   // the arrival heading at each point
   std::vector<DubinsPath> legs;  // start → p0 → p1 → … → pn-1, then → end (free heading)
   Length length = 0.0;
 };
@@ -21,7 +21,6 @@ struct HeadingPlan {
 /// `end` (free arrival heading there), choosing each arrival heading among
 /// k evenly spaced ones plus `extra[i]` (may be empty; else one list per point).
 HeadingPlan plan_headings(const Pose& start, const std::vector<Point>& points, Point end,
-                          double radius, int k,
-                          const std::vector<std::vector<Angle>>& extra = {});
+                          double radius, int k, const std::vector<std::vector<Angle>>& extra = {});
 
 }  // namespace uavroute

@@ -22,7 +22,8 @@ std::vector<std::vector<VertexId>> neighbour_lists(const std::vector<Point>& pts
       }
       const std::size_t keep = std::min(k, d.size());
       std::partial_sort(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(keep), d.end());
-      for (std::size_t t = 0; t < keep; ++t) nb[i].push_back(d[t].second);
+      for (std::size_t t = 0; t < keep; ++t)
+        nb[i].push_back(d[t].second);
     }
   } else {
     for (const Edge& e : delaunay_edges(pts)) {
@@ -49,7 +50,8 @@ class Search {
     const auto start = std::chrono::steady_clock::now();
     std::vector<char> queued(p_.size(), 0);
     std::deque<VertexId> queue(t_.begin(), t_.end());
-    for (VertexId v : t_) queued[v] = 1;
+    for (VertexId v : t_)
+      queued[v] = 1;
     std::size_t steps = 0;
     while (!queue.empty()) {
       if ((++steps & 63) == 0 &&
@@ -73,7 +75,8 @@ class Search {
  private:
   double d(VertexId a, VertexId b) const { return distance(p_[a], p_[b]); }
   void reindex() {
-    for (std::size_t i = 0; i < n_; ++i) pos_[t_[i]] = i;
+    for (std::size_t i = 0; i < n_; ++i)
+      pos_[t_[i]] = i;
   }
   // Reverses positions from..to (from ≤ to), or for a closed tour the
   // complement when that is shorter (the same tour, mirrored).
@@ -153,7 +156,8 @@ class Search {
       const double removed = d(p, first) + d(last, q) - d(p, q);
       for (VertexId c : nb_[a]) {
         const std::size_t j = pos_[c];
-        if (j + 1 >= n_ || (j + 1 >= s && j <= e)) continue;  // needs an edge (c, next) off the segment
+        if (j + 1 >= n_ || (j + 1 >= s && j <= e))
+          continue;  // needs an edge (c, next) off the segment
         const VertexId v = t_[j + 1];
         const double plain = d(c, first) + d(last, v) - d(c, v);
         const double flipped = d(c, last) + d(first, v) - d(c, v);

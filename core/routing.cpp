@@ -705,7 +705,8 @@ Route build_route(const Problem& problem, std::size_t u, const std::vector<std::
   const Uav& uav = problem.uavs[u];
   if (uav.turn_radius <= 0.0) return fly_free_headings(problem, u, seq, end, false);
   std::vector<Point> pts;
-  for (std::size_t d : seq) pts.push_back(problem.destinations[d].at);
+  for (std::size_t d : seq)
+    pts.push_back(problem.destinations[d].at);
   const HeadingPlan plan = plan_headings(uav.pose, pts, end, uav.turn_radius, k,
                                          alternating_headings(uav.pose.point(), pts, end));
   Route r;
@@ -728,15 +729,18 @@ std::vector<std::size_t> improve_sequence(const Problem& problem, std::size_t u,
                                           const std::vector<std::size_t>& seq, Point end,
                                           double ms) {
   std::vector<Point> pts{problem.uavs[u].pose.point()};
-  for (std::size_t d : seq) pts.push_back(problem.destinations[d].at);
+  for (std::size_t d : seq)
+    pts.push_back(problem.destinations[d].at);
   pts.push_back(end);
   Tour path(pts.size());
-  for (std::size_t i = 0; i < path.size(); ++i) path[i] = i;
+  for (std::size_t i = 0; i < path.size(); ++i)
+    path[i] = i;
   LocalSearchOptions o;
   o.time_limit_ms = ms;
   path = improve_path(pts, path, o);
   std::vector<std::size_t> out;
-  for (std::size_t i = 1; i + 1 < path.size(); ++i) out.push_back(seq[path[i] - 1]);
+  for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    out.push_back(seq[path[i] - 1]);
   return out;
 }
 
@@ -760,9 +764,11 @@ Solution solve_best(const Problem& problem, const BestOptions& options) {
     std::vector<std::size_t> seq;
     if (home == u.pose.point()) {
       tour = improve_tour(pts, tour, o);
-      for (std::size_t i = 1; i < tour.size(); ++i) seq.push_back(tour[i] - 1);
+      for (std::size_t i = 1; i < tour.size(); ++i)
+        seq.push_back(tour[i] - 1);
     } else {
-      for (std::size_t i = 1; i < tour.size(); ++i) seq.push_back(tour[i] - 1);
+      for (std::size_t i = 1; i < tour.size(); ++i)
+        seq.push_back(tour[i] - 1);
       seq = improve_sequence(problem, 0, seq, home, options.search_ms);
     }
     s.routes.push_back(build_route(problem, 0, seq, home, options.headings));
@@ -775,7 +781,8 @@ Solution solve_best(const Problem& problem, const BestOptions& options) {
     return s;
   }
   const Solution mva = solve_mva(problem);
-  const double per_route = options.search_ms / static_cast<double>(std::max<std::size_t>(1, mva.routes.size()));
+  const double per_route =
+      options.search_ms / static_cast<double>(std::max<std::size_t>(1, mva.routes.size()));
   for (const Route& r : mva.routes) {
     const Point home = problem.uavs[r.uav].home_pose().point();
     const auto seq = improve_sequence(problem, r.uav, r.sequence, home, per_route);

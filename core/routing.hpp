@@ -32,7 +32,7 @@ Solution solve_cf(const Problem& problem);
 Solution solve_sdtsp(const Problem& problem);
 
 struct BestOptions {
-  int headings = 16;             // k, per destination, for the heading DP
+  int headings = 16;         // k, per destination, for the heading DP
   double search_ms = 400.0;  // time for local search, split over the routes
 };
 /// The best routes uavroute knows: for one UAV, a Christofides tour

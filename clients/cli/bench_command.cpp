@@ -302,10 +302,12 @@ int bench_quality(Args args) {
     }
     if (args[i] == "--tsplib" && i + 1 < args.size()) {
       dir = std::string(args[++i]);
-    } else if (args[i] == "--max-cities" && i + 1 < args.size() && parse_size(args[i + 1], max_cities)) {
+    } else if (args[i] == "--max-cities" && i + 1 < args.size() &&
+               parse_size(args[i + 1], max_cities)) {
       ++i;
     } else {
-      std::fprintf(stderr, "error: %.*s: bad option (see --help)\n", static_cast<int>(args[i].size()), args[i].data());
+      std::fprintf(stderr, "error: %.*s: bad option (see --help)\n",
+                   static_cast<int>(args[i].size()), args[i].data());
       return 2;
     }
   }
@@ -313,7 +315,8 @@ int bench_quality(Args args) {
   std::map<std::string, std::pair<long, long>> optima;
   const std::string readme = slurp(dir + "/README.md");
   const std::regex row(R"(\|\s*([a-zA-Z0-9]+)\s*\|\s*([0-9]+)\s*\|\s*([0-9]+)\s*\|)");
-  for (auto it = std::sregex_iterator(readme.begin(), readme.end(), row); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(readme.begin(), readme.end(), row);
+       it != std::sregex_iterator(); ++it) {
     optima[(*it)[1]] = {std::stol((*it)[2]), std::stol((*it)[3])};
   }
   if (optima.empty()) {
@@ -321,7 +324,9 @@ int bench_quality(Args args) {
     return 2;
   }
   std::printf("## One UAV, r = 0: best vs the TSPLIB optimum\n\n");
-  std::printf("| instance | cities | optimum | best | above optimum | time (ms) |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| instance | cities | optimum | best | above optimum | time (ms) "
+      "|\n|---|---|---|---|---|---|\n");
   double worst = 0.0;
   for (const auto& [name, info] : optima) {
     if (static_cast<std::size_t>(info.first) > max_cities) continue;
@@ -332,14 +337,17 @@ int bench_quality(Args args) {
     const Solution s = solve_best(p);
     const double ms = us_since(t0) / 1000.0;
     const long long len = tsplib_length(p, s);
-    const double above = 100.0 * (static_cast<double>(len) / static_cast<double>(info.second) - 1.0);
+    const double above =
+        100.0 * (static_cast<double>(len) / static_cast<double>(info.second) - 1.0);
     worst = std::max(worst, above);
-    std::printf("| %s | %ld | %ld | %lld | %.2f%% | %.0f |\n", name.c_str(), info.first, info.second, len, above, ms);
+    std::printf("| %s | %ld | %ld | %lld | %.2f%% | %.0f |\n", name.c_str(), info.first,
+                info.second, len, above, ms);
     std::fflush(stdout);
   }
   std::printf("\nworst: %.2f%% above optimal\n\n", worst);
   std::printf("## m UAVs at the first city (r = 0): cost vs the forest bound\n\n");
-  std::printf("| instance | m | MVA | best | forest bound | best / bound |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| instance | m | MVA | best | forest bound | best / bound |\n|---|---|---|---|---|---|\n");
   for (const char* name : {"eil51", "berlin52", "eil76", "rat99"}) {
     const std::string path = dir + "/" + name + ".tsp";
     if (!std::filesystem::exists(path)) continue;
@@ -358,7 +366,9 @@ int bench_quality(Args args) {
     }
   }
   std::printf("\n## Dubins: spacing vs r, best vs the chapter's algorithms\n\n");
-  std::printf("| spacing / r | UAVs | destinations | chapter (alternating or MVA) | best | shorter by | lower bound |\n|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| spacing / r | UAVs | destinations | chapter (alternating or MVA) | best | shorter by | "
+      "lower bound |\n|---|---|---|---|---|---|---|\n");
   for (const double spacing : {1.0, 2.0, 4.0}) {
     for (const std::size_t m : {std::size_t{1}, std::size_t{4}}) {
       // 200 points uniform in a square: mean nearest-neighbour spacing is
@@ -372,11 +382,13 @@ int bench_quality(Args args) {
       for (std::size_t k = 0; k < m; ++k) {
         p.uavs.push_back({"u" + std::to_string(k), {u(rng), u(rng), 0.0}, r, 0.0, std::nullopt});
       }
-      for (std::size_t k = 0; k < n; ++k) p.destinations.push_back({"d" + std::to_string(k), {u(rng), u(rng)}});
+      for (std::size_t k = 0; k < n; ++k)
+        p.destinations.push_back({"d" + std::to_string(k), {u(rng), u(rng)}});
       const Solution chapter = m == 1 ? solve_alternating(p) : solve_mva(p);
       const Solution best = solve_best(p);
-      std::printf("| %.0f | %zu | %zu | %.0f | %.0f | %.1f%% | %.0f |\n", spacing, m, n, chapter.cost,
-                  best.cost, 100.0 * (1.0 - best.cost / chapter.cost), best.lower_bound);
+      std::printf("| %.0f | %zu | %zu | %.0f | %.0f | %.1f%% | %.0f |\n", spacing, m, n,
+                  chapter.cost, best.cost, 100.0 * (1.0 - best.cost / chapter.cost),
+                  best.lower_bound);
       std::fflush(stdout);
     }
   }

@@ -24,7 +24,8 @@ bool permutation(Tour t, std::size_t n) {
 
 double path_length(const std::vector<Point>& p, const Tour& t) {
   double s = 0;
-  for (std::size_t i = 0; i + 1 < t.size(); ++i) s += distance(p[t[i]], p[t[i + 1]]);
+  for (std::size_t i = 0; i + 1 < t.size(); ++i)
+    s += distance(p[t[i]], p[t[i + 1]]);
   return s;
 }
 
@@ -36,7 +37,8 @@ TEST_CASE("local search: never longer, always valid", "[local_search]") {
   for (int trial = 0; trial < 120; ++trial) {
     const std::size_t n = 1 + static_cast<std::size_t>(trial) * 3 % 300;
     std::vector<Point> p(n);
-    for (auto& q : p) q = {u(rng), u(rng)};
+    for (auto& q : p)
+      q = {u(rng), u(rng)};
     if (trial % 4 == 1 && n > 3) p[2] = p[1];  // duplicates
     const CostFn c = [&](VertexId a, VertexId b) { return distance(p[a], p[b]); };
     const Tour start = christofides_tour(p, 0);
@@ -64,7 +66,8 @@ TEST_CASE("local search: close to the optimum on small instances", "[local_searc
   for (int trial = 0; trial < 100; ++trial) {
     const std::size_t n = 5 + trial % 8;
     std::vector<Point> p(n);
-    for (auto& q : p) q = {u(rng), u(rng)};
+    for (auto& q : p)
+      q = {u(rng), u(rng)};
     const CostFn c = [&](VertexId a, VertexId b) { return distance(p[a], p[b]); };
     const double opt = oracle::exact_tsp(n, c);
     const double got = tour_length(improve_tour(p, double_tree_tour(p, 0)), c);

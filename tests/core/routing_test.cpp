@@ -432,7 +432,8 @@ TEST_CASE("routing: best is valid and never worse than the chapter's routes", "[
   for (int trial = 0; trial < 40; ++trial) {
     const std::size_t m = 1 + trial % 3;
     Problem p = random_problem(rng, m, static_cast<std::size_t>(trial % 12), trial % 3);
-    for (auto& u : p.uavs) u.turn_radius = trial % 5 == 0 ? 0.0 : rr(rng);
+    for (auto& u : p.uavs)
+      u.turn_radius = trial % 5 == 0 ? 0.0 : rr(rng);
     const Solution best = solve_best(p);
     INFO("trial " << trial);
     check_valid(p, best);
@@ -445,7 +446,8 @@ TEST_CASE("routing: best is valid and never worse than the chapter's routes", "[
   }
 }
 
-TEST_CASE("headings: DP with the alternating headings among its candidates", "[routing][headings]") {
+TEST_CASE("headings: DP with the alternating headings among its candidates",
+          "[routing][headings]") {
   // With the alternating algorithm's headings in the candidate set, the DP
   // is never longer than flying those headings on the same order.
   std::mt19937_64 rng(73);
@@ -454,7 +456,8 @@ TEST_CASE("headings: DP with the alternating headings among its candidates", "[r
     const double r = 10.0 + trial % 30;
     const Pose start{u(rng), u(rng), 0.3};
     std::vector<Point> pts(3 + trial % 10);
-    for (auto& q : pts) q = {u(rng), u(rng)};
+    for (auto& q : pts)
+      q = {u(rng), u(rng)};
     const Point end = start.point();
     // The alternating headings by hand, and the flight with them.
     std::vector<Point> q{start.point()};
@@ -481,7 +484,8 @@ TEST_CASE("headings: DP with the alternating headings among its candidates", "[r
     CHECK(plan.length <= fixed + 1e-9);
     // The plan's legs really fly its headings.
     double sum = 0.0;
-    for (const auto& leg : plan.legs) sum += leg.length();
+    for (const auto& leg : plan.legs)
+      sum += leg.length();
     CHECK(sum == Approx(plan.length).epsilon(1e-12));
   }
 }
