@@ -582,8 +582,10 @@ DubinsPath dubins_to_point(const Pose& from, Point to, double radius) {
   if (distance(from.point(), to) <= 1e-12 * (r + std::fabs(from.x) + std::fabs(from.y))) {
     return DubinsPathAccess::make(from, r, DubinsWord::LS, {0.0, 0.0, 0.0});
   }
-  const double sh = std::sin(from.heading);
-  const double ch = std::cos(from.heading);
+  // The table-driven sincos and arctangent of the fast pose-to-pose method:
+  // this runs for every leg of every served route.
+  double sh, ch;
+  fast_sincos(from.heading, sh, ch);
   // Centres of the left and right turning circles at the start.
   const Point cl{from.x - r * sh, from.y + r * ch};
   const Point cr{from.x + r * sh, from.y - r * ch};
@@ -609,8 +611,8 @@ DubinsPath dubins_to_point(const Pose& from, Point to, double radius) {
     const double rho2 = wx * wx + wy * wy;
     if (rho2 < r * r) continue;
     const double ell = std::sqrt(rho2 - r * r);
-    const double w_ang = std::atan2(wy, wx);
-    const double tang = std::atan2(ell, r);
+    const double w_ang = fast_arg2pi(wx, wy);
+    const double tang = fast_arg2pi(r, ell);
     if (left) {
       offer(DubinsWord::LS, r * mod2pi(w_ang - tang - ang_start_l), ell);
     } else {
@@ -624,7 +626,7 @@ DubinsPath dubins_to_point(const Pose& from, Point to, double radius) {
     const Point c1 = left ? cl : cr;
     const double dx = to.x - c1.x;
     const double dy = to.y - c1.y;
-    const double dd = std::hypot(dx, dy);
+    const double dd = std::sqrt(dx * dx + dy * dy);
     // Circle (c1, 2r) meets circle (to, r) iff r ≤ dd ≤ 3r.
     if (dd < r || dd > 3.0 * r || dd == 0.0) continue;
     const double along = (4.0 * r * r - r * r + dd * dd) / (2.0 * dd);  // from c1 towards `to`
@@ -633,8 +635,8 @@ DubinsPath dubins_to_point(const Pose& from, Point to, double radius) {
     const double uy = dy / dd;
     for (const double sgn : {1.0, -1.0}) {
       const Point c2{c1.x + along * ux - sgn * h * uy, c1.y + along * uy + sgn * h * ux};
-      const double g_switch = std::atan2(c2.y - c1.y, c2.x - c1.x);
-      const double g_target = std::atan2(to.y - c2.y, to.x - c2.x);
+      const double g_switch = fast_arg2pi(c2.x - c1.x, c2.y - c1.y);
+      const double g_target = fast_arg2pi(to.x - c2.x, to.y - c2.y);
       if (left) {
         const double a1 = mod2pi(g_switch - ang_start_l);
         const double a2 = mod2pi(g_switch + kPi - g_target);

@@ -6,6 +6,8 @@
 
 #include "core/error.hpp"
 #include "core/geometry.hpp"
+#include "core/headings.hpp"
+#include "core/local_search.hpp"
 #include "core/tour.hpp"
 
 namespace uavroute {
@@ -144,7 +146,65 @@ bool Mission::refresh_uav(UavState& u, bool pose_changed) {
   u.length = 0.0;
   for (const CachedLeg& l : u.legs)
     u.length += l.length;
-  return pose_changed || sequence_changed || u.length != old_length;
+  const bool changed = pose_changed || sequence_changed || u.length != old_length;
+  if (changed || !options_.improve) u.served.active = false;  // a stale improvement goes
+  if (changed && options_.improve) improve_uav(u, options_.improve_ms, 0);
+  return changed;
+}
+
+bool Mission::improve_uav(UavState& u, double ms, int headings) {
+  const std::vector<VertexId>& base = u.served.active ? u.served.sequence : u.sequence;
+  const Point home = u.uav.home_pose().point();
+  std::vector<Point> pts{u.uav.pose.point()};
+  for (VertexId v : base)
+    pts.push_back(forest_.position(v));
+  pts.push_back(home);
+  Tour path(pts.size());
+  for (std::size_t i = 0; i < path.size(); ++i)
+    path[i] = i;
+  LocalSearchOptions o;
+  o.time_limit_ms = ms;
+  path = improve_path(pts, path, o);
+  UavState::Served cand;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    cand.sequence.push_back(base[path[i] - 1]);
+  if (headings > 0 && u.uav.turn_radius > 0.0) {
+    std::vector<Point> seq_pts;
+    for (VertexId v : cand.sequence)
+      seq_pts.push_back(forest_.position(v));
+    const HeadingPlan plan = plan_headings(u.uav.pose, seq_pts, home, u.uav.turn_radius, headings);
+    for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+      const bool last = i == cand.sequence.size();
+      cand.legs.push_back({last ? kNoVertex : cand.sequence[i], plan.legs[i].word(),
+                           plan.legs[i].length(),
+                           last ? plan.legs[i].end().heading : plan.headings[i]});
+    }
+  } else {
+    Pose pose = u.uav.pose;
+    for (VertexId v : cand.sequence) {
+      cand.legs.push_back(fly_leg<CachedLeg>(pose, forest_.position(v), u.uav.turn_radius, v));
+    }
+    cand.legs.push_back(fly_leg<CachedLeg>(pose, home, u.uav.turn_radius, kNoVertex));
+  }
+  for (const CachedLeg& l : cand.legs)
+    cand.length += l.length;
+  // Served only when it beats what is served now (and so MVA's route).
+  if (cand.length < u.served_length() - 1e-9 * std::max(1.0, u.served_length())) {
+    cand.active = true;
+    u.served = std::move(cand);
+    return true;
+  }
+  return false;
+}
+
+ChangeResult Mission::improve(double budget_ms, int headings) {
+  std::vector<std::string> changed;
+  const double each = budget_ms / static_cast<double>(std::max<std::size_t>(1, uav_order_.size()));
+  for (const std::string& id : uav_order_) {
+    if (improve_uav(uav_by_id_.at(id), each, headings)) changed.push_back(id);
+  }
+  if (changed.empty()) return {version_, {}};
+  return commit(std::move(changed));
 }
 
 std::vector<std::string> Mission::refresh(std::vector<VertexId> owners) {
@@ -228,7 +288,7 @@ ChangeResult Mission::add_uav(const Uav& uav) {
   const VertexId v = forest_.insert(uav.pose.point(), true);
   if (id_of_vertex_.size() <= v) id_of_vertex_.resize(v + 1);
   id_of_vertex_[v] = uav.id;
-  UavState state{uav, v, uav.pose.point(), {}, {}, 0.0};
+  UavState state{uav, v, uav.pose.point(), {}, {}, 0.0, {}};
   if (!state.uav.home) state.uav.home = uav.pose;  // home is the pose at creation
   uav_by_id_.emplace(uav.id, std::move(state));
   uav_order_.push_back(uav.id);
@@ -301,15 +361,17 @@ std::vector<MissionRoute> Mission::routes(const std::vector<std::string>& uavs) 
   for (const std::string& id : uav_order_) {
     if (!uavs.empty() && std::find(uavs.begin(), uavs.end(), id) == uavs.end()) continue;
     const UavState& u = uav_by_id_.at(id);
+    const auto& seq = u.served.active ? u.served.sequence : u.sequence;
+    const auto& legs = u.served.active ? u.served.legs : u.legs;
     MissionRoute r;
     r.uav = id;
-    for (VertexId v : u.sequence)
+    for (VertexId v : seq)
       r.sequence.push_back(id_of_vertex_[v]);
-    for (const CachedLeg& l : u.legs) {
+    for (const CachedLeg& l : legs) {
       r.legs.push_back({l.to == kNoVertex ? std::string("home") : id_of_vertex_[l.to], l.word,
                         l.length, l.arrival_heading});
     }
-    r.length = u.length;
+    r.length = u.served_length();
     out.push_back(std::move(r));
   }
   return out;
@@ -318,7 +380,7 @@ std::vector<MissionRoute> Mission::routes(const std::vector<std::string>& uavs) 
 Length Mission::cost() const {
   Length total = 0.0;
   for (const auto& [id, u] : uav_by_id_)
-    total += u.length;
+    total += u.served_length();
   return total;
 }
 
@@ -412,7 +474,7 @@ VerifyReport Mission::verify() {
   r.served_within_mva = r.served_cost <= r.mva_cost + 1e-9 * std::max(1.0, r.mva_cost);
   std::map<VertexId, int> seen;
   for (const auto& [id, u] : uav_by_id_) {
-    for (VertexId v : u.sequence)
+    for (VertexId v : u.served.active ? u.served.sequence : u.sequence)
       ++seen[v];
   }
   r.destinations_once = seen.size() == dest_by_id_.size();

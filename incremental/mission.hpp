@@ -72,6 +72,11 @@ class Mission {
  public:
   struct Options {
     double coalesce_distance = 1.0;  // metres; pose updates closer than this keep the forest
+    // Serve improved routes: after each change, each refreshed route's order
+    // is improved by 2-opt/Or-opt for up to improve_ms, and served when it
+    // is shorter than MVA's route (which stays the guarantee).
+    bool improve = false;
+    double improve_ms = 2.0;
   };
 
   Mission() = default;
@@ -103,6 +108,12 @@ class Mission {
 
   VerifyReport verify();
 
+  /// A longer improvement of every route (local search for up to
+  /// budget_ms in all, then arrival headings by dynamic programming over
+  /// `headings` per destination); routes that get shorter are served. A new
+  /// version when any route changed. Routes only: nothing else changes.
+  ChangeResult improve(double budget_ms, int headings = 16);
+
  private:
   // A leg as kept between changes: its target by vertex (kNoVertex: home),
   // so that keeping and splicing legs copies no strings.
@@ -119,6 +130,14 @@ class Mission {
     std::vector<VertexId> sequence;  // destination vertices in flying order
     std::vector<CachedLeg> legs;
     Length length = 0.0;
+    // The served route when it beats MVA's (active), else MVA's is served.
+    struct Served {
+      bool active = false;
+      std::vector<VertexId> sequence;
+      std::vector<CachedLeg> legs;
+      Length length = 0.0;
+    } served;
+    Length served_length() const { return served.active ? served.length : length; }
   };
   struct DestState {
     Destination dest;
@@ -135,6 +154,8 @@ class Mission {
   std::vector<std::string> refresh(std::vector<VertexId> owners);
   // Returns whether the route changed.
   bool refresh_uav(UavState& u, bool pose_changed);
+  // Tries to beat the current served route; returns whether it did.
+  bool improve_uav(UavState& u, double ms, int headings);
   ChangeResult commit(std::vector<std::string> changed);
   void rebuild_from_scratch();
 

@@ -148,10 +148,10 @@ void Service::notify(Entry& e, const std::string& name, const ChangeResult& chan
 json Service::call(const std::string& method, const json& raw_params,
                    const std::shared_ptr<Subscriber>& caller) {
   static const std::set<std::string> kMethods = {
-      "mission.create",    "mission.delete",      "mission.list", "mission.verify",
-      "mission.subscribe", "mission.unsubscribe", "server.stats", "routes.get",
-      "destinations.add",  "destinations.remove", "uavs.add",     "uavs.remove",
-      "uavs.update",       "uavs.set_home"};
+      "mission.create",    "mission.delete",      "mission.list",   "mission.verify",
+      "mission.subscribe", "mission.unsubscribe", "server.stats",   "routes.get",
+      "destinations.add",  "destinations.remove", "uavs.add",       "uavs.remove",
+      "uavs.update",       "uavs.set_home",       "mission.improve"};
   if (!kMethods.count(method)) {
     throw RpcError(kMethodNotFound, "method: unknown method '" + method + "'");
   }
@@ -258,6 +258,18 @@ json Service::call(const std::string& method, const json& raw_params,
     out["version"] = m.version();
     return out;
   }
+  if (method == "mission.improve") {
+    // Routes only: not a change of the mission's state, so not stored.
+    only_fields(p, "", {"mission", "budget_ms", "headings"});
+    const double budget = number(p, "", "budget_ms", 50.0);
+    if (budget < 0 || budget > 10000) bad("budget_ms", "must be between 0 and 10000");
+    const double k = number(p, "", "headings", 16.0);
+    if (k < 1 || k > 64 || k != static_cast<int>(k))
+      bad("headings", "must be a whole number from 1 to 64");
+    const ChangeResult change = m.improve(budget, static_cast<int>(k));
+    if (!change.changed_uavs.empty()) notify(*e, name, change);
+    return change_json(change);
+  }
   if (method == "mission.subscribe" || method == "mission.unsubscribe") {
     only_fields(p, "", {"mission"});
     auto& subs = e->subscribers;
@@ -308,7 +320,7 @@ bool Service::replay(Entry& e, const StoredMission& sm) {
   for (const StoredChange& c : sm.changes) {
     const json p = json::parse(c.params);
     if (c.method == "mission.create") {
-      e.mission = Mission();  // a later create starts the mission over
+      e.mission = Mission(mission_options());  // a later create starts the mission over
       apply_create(e.mission, p);
       created = true;
     } else if (created) {

@@ -60,9 +60,16 @@ class Service {
   void record_latency(double ms);
 
  private:
+  // Served routes are improved after every change (the forest's MVA routes
+  // stay the guarantee); see docs/incremental.md.
+  static Mission::Options mission_options() {
+    Mission::Options o;
+    o.improve = true;
+    return o;
+  }
   struct Entry {
     std::mutex lock;
-    Mission mission;
+    Mission mission{mission_options()};
     std::vector<std::weak_ptr<Subscriber>> subscribers;
   };
   std::shared_ptr<Entry> find(const json& params, std::string& name);

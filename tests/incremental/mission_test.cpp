@@ -123,13 +123,16 @@ TEST_CASE("mission: failed changes leave the state exactly as it was", "[increme
   check_state(m);
 }
 
-TEST_CASE("mission: 12,000 mixed changes, verified after each", "[incremental][mission]") {
-  for (int variant = 0; variant < 6; ++variant) {
+namespace {
+
+// 2,000 random changes of every kind on a small mission, verified after each.
+void mixed_changes(int variant, Mission::Options options) {
+  {
     std::mt19937_64 rng(500 + variant);
     std::uniform_real_distribution<double> u(0.0, 2000.0);
     std::uniform_real_distribution<double> h(-kPi, kPi);
     std::uniform_int_distribution<int> op(0, 99);
-    Mission m;
+    Mission m(options);
     int next_id = 0;
     std::vector<std::string> dests;
     std::vector<std::string> uavs;
@@ -202,6 +205,41 @@ TEST_CASE("mission: 12,000 mixed changes, verified after each", "[incremental][m
       check_state(m);
     }
   }
+}
+
+}  // namespace
+
+TEST_CASE("mission: 12,000 mixed changes, verified after each", "[incremental][mission]") {
+  for (int variant = 0; variant < 6; ++variant)
+    mixed_changes(variant, {});
+}
+
+TEST_CASE("mission: improved routes served, never above MVA", "[incremental][mission]") {
+  Mission::Options improving;
+  improving.improve = true;
+  for (int variant : {0, 1, 4})
+    mixed_changes(variant, improving);
+}
+
+TEST_CASE("mission: a longer improvement with heading DP", "[incremental][mission]") {
+  std::mt19937_64 rng(79);
+  std::uniform_real_distribution<double> u(0.0, 1500.0);
+  Mission::Options improving;
+  improving.improve = true;
+  Mission m(improving);
+  m.add_uav({"a", {0, 0, 0}, 40, 0, {}});
+  m.add_uav({"b", {1500, 1500, 2}, 90, 0, {}});
+  std::vector<Destination> batch;
+  for (int i = 0; i < 150; ++i)
+    batch.push_back({"d" + std::to_string(i), {u(rng), u(rng)}});
+  m.add_destinations(batch);
+  check_state(m);
+  const double before = m.cost();
+  const auto version = m.version();
+  const ChangeResult r = m.improve(200.0, 16);
+  CHECK(m.cost() <= before);
+  if (!r.changed_uavs.empty()) CHECK(r.version == version + 1);
+  check_state(m);  // served still ≤ MVA, every destination once
 }
 
 TEST_CASE("mission: a large mission, verified periodically", "[incremental][mission]") {

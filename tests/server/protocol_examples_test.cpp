@@ -59,5 +59,5 @@ TEST_CASE("protocol: the examples in docs/protocol.md", "[server][protocol]") {
       ++examples;
     }
   }
-  CHECK(examples >= 17);
+  CHECK(examples >= 18);
 }
