@@ -87,6 +87,11 @@ Solution single_tour(const Problem& problem, const char* name, bool christofides
 
 }  // namespace
 
+Length held_karp_path_bound(Point start, const std::vector<Point>& points, Point end,
+                            Length known) {
+  return path_lower_bound(start, points, end, known);
+}
+
 Route fly_free_headings(const Problem& problem, std::size_t uav, std::vector<std::size_t> sequence,
                         Point end, bool dubins) {
   const Uav& u = problem.uavs[uav];

@@ -31,6 +31,11 @@ Solution solve_ct(const Problem& problem);
 Solution solve_cf(const Problem& problem);
 Solution solve_sdtsp(const Problem& problem);
 
+/// A lower bound on any path start → (all of `points`) → end in the plane:
+/// the Held–Karp bound of the tour over them minus |end − start| (Euclidean,
+/// so it bounds Dubins paths too). `known` is the length of some such path.
+Length held_karp_path_bound(Point start, const std::vector<Point>& points, Point end, Length known);
+
 struct BestOptions {
   int headings = 16;         // k, per destination, for the heading DP
   double search_ms = 400.0;  // time for local search, split over the routes

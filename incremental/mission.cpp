@@ -8,6 +8,7 @@
 #include "core/geometry.hpp"
 #include "core/headings.hpp"
 #include "core/local_search.hpp"
+#include "core/routing.hpp"
 #include "core/tour.hpp"
 
 namespace uavroute {
@@ -391,7 +392,21 @@ Length Mission::lower_bound() const {
   Length slack = 0.0;
   for (const auto& [id, u] : uav_by_id_)
     slack += distance(u.uav.pose.point(), u.anchor);
-  return std::max(0.0, forest_.weight() - slack);
+  const Length forest_bound = std::max(0.0, forest_.weight() - slack);
+  // A Held–Karp bound is kept only for the version it was computed on:
+  // any later change (a removal, a move) could make it invalid.
+  return tight_version_ == version_ ? std::max(forest_bound, tight_bound_) : forest_bound;
+}
+
+Length Mission::tighten_bound() {
+  if (uav_order_.size() != 1) return lower_bound();
+  const UavState& u = uav_by_id_.at(uav_order_[0]);
+  std::vector<Point> pts;
+  for (const auto& [id, d] : dest_by_id_)
+    pts.push_back(d.dest.at);
+  tight_bound_ = held_karp_path_bound(u.uav.pose.point(), pts, u.uav.home_pose().point(), cost());
+  tight_version_ = version_;
+  return lower_bound();
 }
 
 Problem Mission::problem() const {

@@ -114,6 +114,12 @@ class Mission {
   /// version when any route changed. Routes only: nothing else changes.
   ChangeResult improve(double budget_ms, int headings = 16);
 
+  /// For a one-UAV mission, computes the Held–Karp bound of the current
+  /// state (O(n²) per ascent step, a few hundred steps at most) and keeps it
+  /// for this version: lower_bound() then reports the tighter of it and the
+  /// forest's. Does nothing for several UAVs. Returns the bound in use.
+  Length tighten_bound();
+
  private:
   // A leg as kept between changes: its target by vertex (kNoVertex: home),
   // so that keeping and splicing legs copies no strings.
@@ -166,6 +172,8 @@ class Mission {
   std::map<std::string, DestState> dest_by_id_;
   std::vector<std::string> id_of_vertex_;  // vertex → destination or UAV id
   std::uint64_t version_ = 0;
+  std::uint64_t tight_version_ = static_cast<std::uint64_t>(-1);
+  Length tight_bound_ = 0.0;
 };
 
 }  // namespace uavroute

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -52,6 +53,12 @@ class Service {
   json call(const std::string& method, const json& params,
             const std::shared_ptr<Subscriber>& caller);
 
+  /// Background work for missions left alone for `idle_ms`: a longer route
+  /// improvement (publishing better routes as ordinary route changes) and,
+  /// for one-UAV missions, the tighter Held–Karp bound. Each mission is
+  /// improved once per version; busy missions are skipped.
+  void improve_idle(double idle_ms, double budget_ms);
+
   /// Forget a subscriber everywhere (its connection closed).
   void forget(const Subscriber* subscriber);
 
@@ -71,6 +78,8 @@ class Service {
     std::mutex lock;
     Mission mission{mission_options()};
     std::vector<std::weak_ptr<Subscriber>> subscribers;
+    std::chrono::steady_clock::time_point last_change = std::chrono::steady_clock::now();
+    std::uint64_t idle_done = static_cast<std::uint64_t>(-1);  // version last improved
   };
   std::shared_ptr<Entry> find(const json& params, std::string& name);
   json apply(Entry& e, const std::string& name, const std::string& method, const json& params,

@@ -6,8 +6,10 @@
 
 #include <utility>  // before Boost 1.74 asio: it needs std::exchange
 
+#include <atomic>
 #include <boost/asio.hpp>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <list>
 #include <memory>
@@ -130,9 +132,24 @@ int main(int argc, char** argv) {
       });
     };
     accept();
+    // Idle missions get a longer improvement and, with one UAV, a tighter
+    // bound: every 250 ms, missions unchanged for 500 ms, 50 ms each.
+    asio::steady_timer idle(io);
+    std::atomic<bool> stopping{false};
+    std::function<void()> tick = [&] {
+      idle.expires_after(std::chrono::milliseconds(250));
+      idle.async_wait([&](boost::system::error_code ec) {
+        if (ec || stopping) return;
+        asio::post(workers, [&] { service.improve_idle(500.0, 50.0); });
+        tick();
+      });
+    };
+    tick();
     asio::signal_set signals(io, SIGINT, SIGTERM);
     signals.async_wait([&](boost::system::error_code, int sig) {
       spdlog::info("signal {}: shutting down", sig);
+      stopping = true;
+      idle.cancel();
       boost::system::error_code ignored;
       acceptor.close(ignored);
       std::lock_guard<std::mutex> g(sessions_lock);

@@ -392,6 +392,41 @@ int bench_quality(Args args) {
       std::fflush(stdout);
     }
   }
+  std::printf("\n## Incremental: served after a stream vs best from scratch\n\n");
+  std::printf(
+      "| UAVs | destinations | changes | served after the stream | after idle improvement | best "
+      "from scratch | served / best |\n|---|---|---|---|---|---|---|\n");
+  {
+    std::mt19937_64 rng(97);
+    std::uniform_real_distribution<double> u(0.0, 10000.0);
+    Mission::Options improving;
+    improving.improve = true;
+    Mission m(improving);
+    for (int k = 0; k < 4; ++k)
+      m.add_uav({"u" + std::to_string(k), {u(rng), u(rng), 0.0}, 50.0, 0.0, std::nullopt});
+    std::vector<Destination> batch;
+    std::vector<std::string> live;
+    for (int k = 0; k < 1000; ++k) {
+      batch.push_back({"d" + std::to_string(k), {u(rng), u(rng)}});
+      live.push_back(batch.back().id);
+    }
+    m.add_destinations(batch);
+    for (int k = 0; k < 1000; ++k) {
+      const std::string id = "s" + std::to_string(k);
+      m.add_destinations({{id, {u(rng), u(rng)}}});
+      live.push_back(id);
+      const std::size_t j = std::uniform_int_distribution<std::size_t>(0, live.size() - 1)(rng);
+      std::swap(live[j], live.back());
+      m.remove_destinations({live.back()});
+      live.pop_back();
+    }
+    const double streamed = m.cost();
+    m.improve(400.0, 16);  // what an idle server does, in 400 ms
+    const double idle = m.cost();
+    const double best = solve_best(m.problem()).cost;
+    std::printf("| 4 | 1000 | 2000 | %.0f | %.0f | %.0f | %.3f |\n", streamed, idle, best,
+                idle / best);
+  }
   return 0;
 }
 

@@ -210,3 +210,36 @@ TEST_CASE("service: subscribers get only the changed routes", "[server]") {
        {{"mission", "m1"}, {"destinations", {{{"id", "near2"}, {"x", 6}, {"y", 5}}}}});
   CHECK(watcher->lines.size() == 2);
 }
+
+TEST_CASE("service: idle missions get better routes and bounds", "[server]") {
+  Service s(nullptr);
+  json dests = json::array();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 2000);
+  for (int i = 0; i < 80; ++i)
+    dests.push_back({{"id", "d" + std::to_string(i)}, {"x", u(rng)}, {"y", u(rng)}});
+  call(s, "mission.create",
+       {{"mission", "solo"},
+        {"uavs", {{{"id", "u"}, {"x", 0}, {"y", 0}, {"turn_radius", 60}}}},
+        {"destinations", dests}});
+  auto watcher = std::make_shared<Collector>();
+  rpc(s,
+      {{"jsonrpc", "2.0"},
+       {"id", 1},
+       {"method", "mission.subscribe"},
+       {"params", {{"mission", "solo"}}}},
+      watcher);
+  const json before = call(s, "routes.get", {{"mission", "solo"}})["result"];
+  s.improve_idle(0.0, 100.0);
+  const json after = call(s, "routes.get", {{"mission", "solo"}})["result"];
+  CHECK(after["cost"].get<double>() <= before["cost"].get<double>());
+  // One UAV: the Held–Karp bound is tighter than the forest's.
+  CHECK(after["lower_bound"].get<double>() > before["lower_bound"].get<double>());
+  CHECK(after["lower_bound"].get<double>() <= after["cost"].get<double>());
+  if (after["version"] != before["version"]) CHECK(watcher->lines.size() == 1);
+  CHECK(call(s, "mission.verify", {{"mission", "solo"}})["result"]["ok"] == true);
+  // Once per version: a second pass changes nothing.
+  const auto seen = watcher->lines.size();
+  s.improve_idle(0.0, 100.0);
+  CHECK(watcher->lines.size() == seen);
+}
