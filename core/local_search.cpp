@@ -203,3 +203,69 @@ Tour improve_path(const std::vector<Point>& points, Tour path, const LocalSearch
 }
 
 }  // namespace uavroute
+
+namespace uavroute {
+
+std::vector<std::vector<std::size_t>> relocate_between_routes(
+    const std::vector<Point>& points, const std::vector<Point>& starts,
+    const std::vector<Point>& ends, std::vector<std::vector<std::size_t>> routes,
+    const LocalSearchOptions& options) {
+  const std::size_t m = routes.size();
+  if (m < 2 || points.empty()) return routes;
+  const auto start_time = std::chrono::steady_clock::now();
+  const auto nb = neighbour_lists(points, options.neighbours);
+  std::vector<std::size_t> route_of(points.size(), m), index_of(points.size(), 0);
+  auto reindex = [&](std::size_t r) {
+    for (std::size_t i = 0; i < routes[r].size(); ++i) {
+      route_of[routes[r][i]] = r;
+      index_of[routes[r][i]] = i;
+    }
+  };
+  for (std::size_t r = 0; r < m; ++r)
+    reindex(r);
+  // The point before / after position i of route r (its start or end at the ends).
+  auto before = [&](std::size_t r, std::size_t i) {
+    return i == 0 ? starts[r] : points[routes[r][i - 1]];
+  };
+  auto after = [&](std::size_t r, std::size_t i) {
+    return i + 1 >= routes[r].size() ? ends[r] : points[routes[r][i + 1]];
+  };
+  bool improved = true;
+  while (improved) {
+    improved = false;
+    for (std::size_t v = 0; v < points.size(); ++v) {
+      if (route_of[v] == m) continue;  // not in any route
+      if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_time)
+              .count() > options.time_limit_ms) {
+        return routes;
+      }
+      const std::size_t a = route_of[v], i = index_of[v];
+      const Point p = before(a, i), q = after(a, i), x = points[v];
+      const double gain = distance(p, x) + distance(x, q) - distance(p, q);
+      double best = gain - 1e-9;
+      std::size_t best_route = m, best_pos = 0;
+      for (std::size_t w : nb[v]) {
+        const std::size_t b = route_of[w];
+        if (b == a || b == m) continue;
+        const std::size_t j = index_of[w];
+        // Between w and what follows it, or between what precedes it and w.
+        const double c1 =
+            distance(points[w], x) + distance(x, after(b, j)) - distance(points[w], after(b, j));
+        if (c1 < best) best = c1, best_route = b, best_pos = j + 1;
+        const double c2 =
+            distance(before(b, j), x) + distance(x, points[w]) - distance(before(b, j), points[w]);
+        if (c2 < best) best = c2, best_route = b, best_pos = j;
+      }
+      if (best_route == m) continue;
+      routes[a].erase(routes[a].begin() + static_cast<std::ptrdiff_t>(i));
+      routes[best_route].insert(routes[best_route].begin() + static_cast<std::ptrdiff_t>(best_pos),
+                                v);
+      reindex(a);
+      reindex(best_route);
+      improved = true;
+    }
+  }
+  return routes;
+}
+
+}  // namespace uavroute

@@ -30,3 +30,18 @@ Tour improve_path(const std::vector<Point>& points, Tour path,
                   const LocalSearchOptions& options = {});
 
 }  // namespace uavroute
+
+namespace uavroute {
+
+/// Moves destinations between routes: a destination leaves its route where
+/// that saves more than inserting it next to one of its nearest neighbours
+/// in another route costs (Euclidean lengths), until no move gains or the
+/// time is up. routes[u] lists indices into `points` flown from starts[u]
+/// to ends[u]. Returns the new routes (every index still in exactly one);
+/// the total Euclidean length never grows.
+std::vector<std::vector<std::size_t>> relocate_between_routes(
+    const std::vector<Point>& points, const std::vector<Point>& starts,
+    const std::vector<Point>& ends, std::vector<std::vector<std::size_t>> routes,
+    const LocalSearchOptions& options = {});
+
+}  // namespace uavroute

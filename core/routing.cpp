@@ -786,15 +786,39 @@ Solution solve_best(const Problem& problem, const BestOptions& options) {
     return s;
   }
   const Solution mva = solve_mva(problem);
-  const double per_route =
-      options.search_ms / static_cast<double>(std::max<std::size_t>(1, mva.routes.size()));
+  const std::size_t m = problem.uavs.size();
+  const double per_route = options.search_ms / 2.0 / static_cast<double>(m);
+  // A: MVA's allocation, each route improved and kept only where shorter.
+  std::vector<Route> kept;
   for (const Route& r : mva.routes) {
     const Point home = problem.uavs[r.uav].home_pose().point();
     const auto seq = improve_sequence(problem, r.uav, r.sequence, home, per_route);
     Route better = build_route(problem, r.uav, seq, home, options.headings);
-    // MVA's own route is the guarantee: serve it when it is not beaten.
-    s.routes.push_back(better.length < r.length ? better : r);
+    kept.push_back(better.length < r.length ? better : r);
   }
+  // B: destinations moved between UAVs first (the allocation leaves the
+  // forest, which stays the certificate), then each route improved.
+  std::vector<std::vector<std::size_t>> assignment(m);
+  for (const Route& r : mva.routes)
+    assignment[r.uav] = r.sequence;
+  std::vector<Point> starts, ends;
+  for (const Uav& u : problem.uavs) {
+    starts.push_back(u.pose.point());
+    ends.push_back(u.home_pose().point());
+  }
+  LocalSearchOptions o;
+  o.time_limit_ms = options.search_ms / 2.0;
+  assignment = relocate_between_routes(destination_points(problem), starts, ends, assignment, o);
+  std::vector<Route> moved;
+  for (std::size_t u = 0; u < m; ++u) {
+    if (assignment[u].empty()) continue;
+    const Point home = ends[u];
+    const auto seq = improve_sequence(problem, u, assignment[u], home, per_route);
+    moved.push_back(build_route(problem, u, seq, home, options.headings));
+  }
+  // Both are never worse than MVA in total: A route by route, B only when
+  // its total is the lower.
+  s.routes = sum_lengths(moved) < sum_lengths(kept) ? moved : kept;
   s.cost = sum_lengths(s.routes);
   s.lower_bound = mva.lower_bound;
   return s;
