@@ -78,3 +78,44 @@ TEST_CASE("local search: close to the optimum on small instances", "[local_searc
   // one of these small cases (a measured property, not a theorem).
   CHECK(worst < 1.10);
 }
+
+TEST_CASE("local search: relocation between routes", "[local_search]") {
+  std::mt19937_64 rng(83);
+  std::uniform_real_distribution<double> u(0, 1000);
+  for (int trial = 0; trial < 60; ++trial) {
+    const std::size_t n = 1 + trial * 7 % 150;
+    const std::size_t m = 2 + trial % 4;
+    std::vector<Point> p(n);
+    for (auto& q : p)
+      q = {u(rng), u(rng)};
+    std::vector<Point> starts(m), ends(m);
+    for (std::size_t r = 0; r < m; ++r)
+      starts[r] = ends[r] = {u(rng), u(rng)};
+    // A deliberately bad allocation: round robin.
+    std::vector<std::vector<std::size_t>> routes(m);
+    for (std::size_t i = 0; i < n; ++i)
+      routes[i % m].push_back(i);
+    auto total = [&](const std::vector<std::vector<std::size_t>>& rs) {
+      double t = 0;
+      for (std::size_t r = 0; r < m; ++r) {
+        Point at = starts[r];
+        for (std::size_t i : rs[r])
+          t += distance(at, p[i]), at = p[i];
+        t += distance(at, ends[r]);
+      }
+      return t;
+    };
+    const auto moved = relocate_between_routes(p, starts, ends, routes);
+    INFO("trial " << trial);
+    REQUIRE(moved.size() == m);
+    std::vector<int> seen(n, 0);
+    for (const auto& r : moved) {
+      for (std::size_t i : r)
+        ++seen[i];
+    }
+    for (int c : seen)
+      REQUIRE(c == 1);
+    CHECK(total(moved) <= total(routes) + 1e-9);
+    if (n > 20) CHECK(total(moved) < total(routes));  // round robin is easy to beat
+  }
+}
