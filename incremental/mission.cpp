@@ -202,10 +202,12 @@ ChangeResult Mission::improve(double budget_ms, int headings) {
   std::vector<std::string> changed;
   const double each = budget_ms / static_cast<double>(std::max<std::size_t>(1, uav_order_.size()));
   for (const std::string& id : uav_order_) {
-    if (improve_uav(uav_by_id_.at(id), each, headings)) changed.push_back(id);
+    if (improve_uav(uav_by_id_.at(id), each / 2.0, headings)) changed.push_back(id);
   }
+  for (const std::string& id : relocate(budget_ms / 2.0, headings))
+    changed.push_back(id);
   if (changed.empty()) return {version_, {}};
-  return commit(std::move(changed));
+  return commit(std::move(changed), true);
 }
 
 std::vector<std::string> Mission::refresh(std::vector<VertexId> owners) {
@@ -220,7 +222,79 @@ std::vector<std::string> Mission::refresh(std::vector<VertexId> owners) {
   return changed;
 }
 
-ChangeResult Mission::commit(std::vector<std::string> changed) {
+std::vector<std::string> Mission::drop_cross() {
+  std::vector<std::string> dropped;
+  for (auto& [id, u] : uav_by_id_) {
+    if (u.served.active && u.served.cross) {
+      u.served.active = false;
+      u.served.cross = false;
+      dropped.push_back(id);
+    }
+  }
+  return dropped;
+}
+
+std::vector<std::string> Mission::relocate(double ms, int headings) {
+  std::vector<std::string> changed;
+  const std::size_t m = uav_order_.size();
+  if (m < 2 || dest_by_id_.empty()) return changed;
+  // Destinations by a dense index for the relocation.
+  std::vector<VertexId> vertex;
+  std::vector<Point> pts;
+  std::map<VertexId, std::size_t> index;
+  std::vector<std::vector<std::size_t>> routes(m);
+  std::vector<Point> starts, ends;
+  double current = 0.0;
+  for (std::size_t r = 0; r < m; ++r) {
+    const UavState& u = uav_by_id_.at(uav_order_[r]);
+    starts.push_back(u.uav.pose.point());
+    ends.push_back(u.uav.home_pose().point());
+    current += u.served_length();
+    for (VertexId v : u.served.active ? u.served.sequence : u.sequence) {
+      index[v] = vertex.size();
+      routes[r].push_back(vertex.size());
+      vertex.push_back(v);
+      pts.push_back(forest_.position(v));
+    }
+  }
+  LocalSearchOptions o;
+  o.time_limit_ms = ms;
+  const auto moved = relocate_between_routes(pts, starts, ends, routes, o);
+  if (moved == routes) return changed;
+  // Fly the new assignment; keep it only if the total is shorter.
+  std::vector<UavState::Served> cand(m);
+  double total = 0.0;
+  for (std::size_t r = 0; r < m; ++r) {
+    UavState& u = uav_by_id_.at(uav_order_[r]);
+    UavState trial = u;  // improve_uav works on a copy's served route
+    trial.served.active = true;
+    trial.served.sequence.clear();
+    for (std::size_t i : moved[r])
+      trial.served.sequence.push_back(vertex[i]);
+    trial.served.length = 1e300;  // finite: the comparison in improve_uav scales by it
+    improve_uav(trial, ms / static_cast<double>(m), headings);
+    cand[r] = trial.served;
+    total += cand[r].length;
+  }
+  if (!(total < current - 1e-9 * std::max(1.0, current))) return changed;
+  for (std::size_t r = 0; r < m; ++r) {
+    UavState& u = uav_by_id_.at(uav_order_[r]);
+    cand[r].active = true;
+    cand[r].cross = true;
+    u.served = std::move(cand[r]);
+    changed.push_back(u.uav.id);
+  }
+  return changed;
+}
+
+ChangeResult Mission::commit(std::vector<std::string> changed, bool keep_cross) {
+  // A cross-assigned route was made for the state before this change: it
+  // may hold a destination that moved, left, or is now served by its own
+  // tree's UAV. Back to MVA's routes until the next improvement.
+  if (!keep_cross) {
+    for (const std::string& id : drop_cross())
+      changed.push_back(id);
+  }
   std::sort(changed.begin(), changed.end());
   changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
   return {++version_, std::move(changed)};

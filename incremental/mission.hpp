@@ -139,6 +139,7 @@ class Mission {
     // The served route when it beats MVA's (active), else MVA's is served.
     struct Served {
       bool active = false;
+      bool cross = false;  // holds destinations of other UAVs' trees
       std::vector<VertexId> sequence;
       std::vector<CachedLeg> legs;
       Length length = 0.0;
@@ -162,7 +163,13 @@ class Mission {
   bool refresh_uav(UavState& u, bool pose_changed);
   // Tries to beat the current served route; returns whether it did.
   bool improve_uav(UavState& u, double ms, int headings);
-  ChangeResult commit(std::vector<std::string> changed);
+  ChangeResult commit(std::vector<std::string> changed, bool keep_cross = false);
+  // Served routes that cross tree boundaries (from relocation) are only
+  // valid for the state they were made on: every change drops them first.
+  // Returns the UAVs whose served route fell back to MVA's.
+  std::vector<std::string> drop_cross();
+  // Moves destinations between served routes where the total gets shorter.
+  std::vector<std::string> relocate(double ms, int headings);
   void rebuild_from_scratch();
 
   Options options_;

@@ -2,6 +2,7 @@
 // and failed changes that must leave everything as it was.
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <random>
 
 #include "core/error.hpp"
@@ -203,6 +204,14 @@ void mixed_changes(int variant, Mission::Options options) {
         m.set_home(uavs[0], {p.x, p.y, h(rng)});
       }
       check_state(m);
+      if (options.improve && step % 40 == 0) {
+        // A longer improvement, which may move destinations between UAVs;
+        // every later change must drop those routes before they go stale.
+        const double before = m.cost();
+        m.improve(4.0, 6);
+        CHECK(m.cost() <= before + 1e-9);
+        check_state(m);
+      }
     }
   }
 }
@@ -263,4 +272,45 @@ TEST_CASE("mission: a large mission, verified periodically", "[incremental][miss
     if (step % 200 == 0) check_state(m);
   }
   check_state(m);
+}
+
+TEST_CASE("mission: routes across trees, dropped by the next change", "[incremental][mission]") {
+  // Two UAVs flying home across each other's area: MVA's allocation (by
+  // starts) wastes the way home; relocation moves destinations across.
+  int moved_somewhere = 0;
+  for (int t = 0; t < 10; ++t) {
+    std::mt19937_64 rng(400 + t);
+    std::uniform_real_distribution<double> u(0.0, 2000.0);
+    Mission::Options improving;
+    improving.improve = true;
+    Mission m(improving);
+    m.add_uav({"a", {0, 0, 0}, 30, 0, Pose{2000, 2000, 0}});
+    m.add_uav({"b", {2000, 2000, 0}, 30, 0, Pose{0, 0, 0}});
+    std::vector<Destination> batch;
+    for (int i = 0; i < 60; ++i)
+      batch.push_back({"d" + std::to_string(i), {u(rng), u(rng)}});
+    m.add_destinations(batch);
+    std::map<std::string, std::string> owner;
+    for (const auto& r : m.routes()) {
+      for (const auto& d : r.sequence)
+        owner[d] = r.uav;
+    }
+    const double before = m.cost();
+    m.improve(50.0, 8);
+    CHECK(m.cost() <= before);
+    check_state(m);
+    bool moved = false;
+    for (const auto& r : m.routes()) {
+      for (const auto& d : r.sequence)
+        moved = moved || owner[d] != r.uav;
+    }
+    moved_somewhere += moved;
+    // Any change drops the cross routes; every destination stays served once.
+    const ChangeResult c = m.remove_destinations({"d7"});
+    if (moved) CHECK(c.changed_uavs.size() == 2);
+    check_state(m);
+    m.add_destinations({{"late", {1000, 1000}}});
+    check_state(m);
+  }
+  CHECK(moved_somewhere >= 3);
 }
