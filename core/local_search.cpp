@@ -49,9 +49,13 @@ class Search {
     if (n_ < 5) return;
     const auto start = std::chrono::steady_clock::now();
     std::vector<char> queued(p_.size(), 0);
-    std::deque<VertexId> queue(t_.begin(), t_.end());
-    for (VertexId v : t_)
-      queued[v] = 1;
+    std::deque<VertexId> queue;
+    for (std::size_t i : opt_.first) {
+      if (i < n_ && !queued[t_[i]]) queued[t_[i]] = 1, queue.push_back(t_[i]);
+    }
+    for (VertexId v : t_) {
+      if (!queued[v]) queued[v] = 1, queue.push_back(v);
+    }
     std::size_t steps = 0;
     while (!queue.empty()) {
       if ((++steps & 63) == 0 &&
@@ -256,7 +260,25 @@ std::vector<std::vector<std::size_t>> relocate_between_routes(
             distance(before(b, j), x) + distance(x, points[w]) - distance(before(b, j), points[w]);
         if (c2 < best) best = c2, best_route = b, best_pos = j;
       }
-      if (best_route == m) continue;
+      if (best_route == m) {
+        // Exchange: v and a neighbour w of another route swap places.
+        for (VertexId w : nb[v]) {
+          const std::size_t b = route_of[w];
+          if (b == a || b == m) continue;
+          const std::size_t j = index_of[w];
+          const Point pb = before(b, j), qb = after(b, j), y = points[w];
+          const double delta = distance(p, y) + distance(y, q) - distance(p, x) - distance(x, q) +
+                               distance(pb, x) + distance(x, qb) - distance(pb, y) -
+                               distance(y, qb);
+          if (delta >= -1e-9) continue;
+          std::swap(routes[a][i], routes[b][j]);
+          reindex(a);
+          reindex(b);
+          improved = true;
+          break;
+        }
+        continue;
+      }
       routes[a].erase(routes[a].begin() + static_cast<std::ptrdiff_t>(i));
       routes[best_route].insert(routes[best_route].begin() + static_cast<std::ptrdiff_t>(best_pos),
                                 v);

@@ -17,6 +17,9 @@ namespace uavroute {
 
 struct LocalSearchOptions {
   std::size_t neighbours = 10;
+  /// Positions (indices into the tour or path) to examine first: where a
+  /// change happened, so a short budget is spent there.
+  std::vector<std::size_t> first;
   double time_limit_ms = 1e9;  // stop improving after this long (the tour stays valid)
 };
 
@@ -35,10 +38,11 @@ namespace uavroute {
 
 /// Moves destinations between routes: a destination leaves its route where
 /// that saves more than inserting it next to one of its nearest neighbours
-/// in another route costs (Euclidean lengths), until no move gains or the
-/// time is up. routes[u] lists indices into `points` flown from starts[u]
-/// to ends[u]. Returns the new routes (every index still in exactly one);
-/// the total Euclidean length never grows.
+/// in another route costs (relocate), or swaps places with such a neighbour
+/// when that shortens both routes together (exchange); Euclidean lengths,
+/// until no move gains or the time is up. routes[u] lists indices into `points` flown from
+/// starts[u] to ends[u]. Returns the new routes (every index still in exactly one); the total
+/// Euclidean length never grows.
 std::vector<std::vector<std::size_t>> relocate_between_routes(
     const std::vector<Point>& points, const std::vector<Point>& starts,
     const std::vector<Point>& ends, std::vector<std::vector<std::size_t>> routes,

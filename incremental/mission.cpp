@@ -149,11 +149,11 @@ bool Mission::refresh_uav(UavState& u, bool pose_changed) {
     u.length += l.length;
   const bool changed = pose_changed || sequence_changed || u.length != old_length;
   if (changed || !options_.improve) u.served.active = false;  // a stale improvement goes
-  if (changed && options_.improve) improve_uav(u, options_.improve_ms, 0);
+  if (changed && options_.improve) improve_uav(u, options_.improve_ms, 0, from);
   return changed;
 }
 
-bool Mission::improve_uav(UavState& u, double ms, int headings) {
+bool Mission::improve_uav(UavState& u, double ms, int headings, std::size_t changed_at) {
   const std::vector<VertexId>& base = u.served.active ? u.served.sequence : u.sequence;
   const Point home = u.uav.home_pose().point();
   std::vector<Point> pts{u.uav.pose.point()};
@@ -165,6 +165,9 @@ bool Mission::improve_uav(UavState& u, double ms, int headings) {
     path[i] = i;
   LocalSearchOptions o;
   o.time_limit_ms = ms;
+  // Path position k is route position k − 1 (the start comes first).
+  for (std::size_t k = changed_at; k < changed_at + 4 && k < path.size(); ++k)
+    o.first.push_back(k);
   path = improve_path(pts, path, o);
   UavState::Served cand;
   for (std::size_t i = 1; i + 1 < path.size(); ++i)

@@ -162,7 +162,8 @@ class Mission {
   // Returns whether the route changed.
   bool refresh_uav(UavState& u, bool pose_changed);
   // Tries to beat the current served route; returns whether it did.
-  bool improve_uav(UavState& u, double ms, int headings);
+  // `changed_at`: the first changed position of the route (searched first).
+  bool improve_uav(UavState& u, double ms, int headings, std::size_t changed_at = 0);
   ChangeResult commit(std::vector<std::string> changed, bool keep_cross = false);
   // Served routes that cross tree boundaries (from relocation) are only
   // valid for the state they were made on: every change drops them first.
