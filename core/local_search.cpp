@@ -210,6 +210,21 @@ Tour improve_path(const std::vector<Point>& points, Tour path, const LocalSearch
 
 namespace uavroute {
 
+std::vector<std::size_t> improve_order(Point start, const std::vector<Point>& stops, Point end,
+                                       const LocalSearchOptions& options) {
+  std::vector<Point> pts{start};
+  pts.insert(pts.end(), stops.begin(), stops.end());
+  pts.push_back(end);
+  Tour path(pts.size());
+  for (std::size_t i = 0; i < path.size(); ++i)
+    path[i] = i;
+  path = improve_path(pts, path, options);
+  std::vector<std::size_t> order;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    order.push_back(path[i] - 1);
+  return order;
+}
+
 std::vector<std::vector<std::size_t>> relocate_between_routes(
     const std::vector<Point>& points, const std::vector<Point>& starts,
     const std::vector<Point>& ends, std::vector<std::vector<std::size_t>> routes,

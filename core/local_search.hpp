@@ -36,6 +36,12 @@ Tour improve_path(const std::vector<Point>& points, Tour path,
 
 namespace uavroute {
 
+/// The order in which to visit `stops` on a path from `start` to `end`
+/// (both fixed), improved by improve_path from the given order: returns a
+/// permutation of 0 .. stops.size()-1.
+std::vector<std::size_t> improve_order(Point start, const std::vector<Point>& stops, Point end,
+                                       const LocalSearchOptions& options = {});
+
 /// Moves destinations between routes: a destination leaves its route where
 /// that saves more than inserting it next to one of its nearest neighbours
 /// in another route costs (relocate), or swaps places with such a neighbour

@@ -733,19 +733,14 @@ Route build_route(const Problem& problem, std::size_t u, const std::vector<std::
 std::vector<std::size_t> improve_sequence(const Problem& problem, std::size_t u,
                                           const std::vector<std::size_t>& seq, Point end,
                                           double ms) {
-  std::vector<Point> pts{problem.uavs[u].pose.point()};
+  std::vector<Point> stops;
   for (std::size_t d : seq)
-    pts.push_back(problem.destinations[d].at);
-  pts.push_back(end);
-  Tour path(pts.size());
-  for (std::size_t i = 0; i < path.size(); ++i)
-    path[i] = i;
+    stops.push_back(problem.destinations[d].at);
   LocalSearchOptions o;
   o.time_limit_ms = ms;
-  path = improve_path(pts, path, o);
   std::vector<std::size_t> out;
-  for (std::size_t i = 1; i + 1 < path.size(); ++i)
-    out.push_back(seq[path[i] - 1]);
+  for (std::size_t i : improve_order(problem.uavs[u].pose.point(), stops, end, o))
+    out.push_back(seq[i]);
   return out;
 }
 

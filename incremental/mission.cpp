@@ -156,22 +156,17 @@ bool Mission::refresh_uav(UavState& u, bool pose_changed) {
 bool Mission::improve_uav(UavState& u, double ms, int headings, std::size_t changed_at) {
   const std::vector<VertexId>& base = u.served.active ? u.served.sequence : u.sequence;
   const Point home = u.uav.home_pose().point();
-  std::vector<Point> pts{u.uav.pose.point()};
+  std::vector<Point> stops;
   for (VertexId v : base)
-    pts.push_back(forest_.position(v));
-  pts.push_back(home);
-  Tour path(pts.size());
-  for (std::size_t i = 0; i < path.size(); ++i)
-    path[i] = i;
+    stops.push_back(forest_.position(v));
   LocalSearchOptions o;
   o.time_limit_ms = ms;
   // Path position k is route position k − 1 (the start comes first).
-  for (std::size_t k = changed_at; k < changed_at + 4 && k < path.size(); ++k)
+  for (std::size_t k = changed_at; k < changed_at + 4 && k < stops.size() + 2; ++k)
     o.first.push_back(k);
-  path = improve_path(pts, path, o);
   UavState::Served cand;
-  for (std::size_t i = 1; i + 1 < path.size(); ++i)
-    cand.sequence.push_back(base[path[i] - 1]);
+  for (std::size_t i : improve_order(u.uav.pose.point(), stops, home, o))
+    cand.sequence.push_back(base[i]);
   if (headings > 0 && u.uav.turn_radius > 0.0) {
     std::vector<Point> seq_pts;
     for (VertexId v : cand.sequence)
