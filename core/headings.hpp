@@ -23,4 +23,28 @@ struct HeadingPlan {
 HeadingPlan plan_headings(const Pose& start, const std::vector<Point>& points, Point end,
                           double radius, int k, const std::vector<std::vector<Angle>>& extra = {});
 
+/// The layered graph's forward values, kept between calls so that a route
+/// changed from position f on is re-planned from layer f only.
+struct HeadingCache {
+  Pose start{};
+  double radius = 0.0;
+  int k = 0;
+  std::vector<Point> points;              // the order the layers were built for
+  std::vector<std::vector<Angle>> cand;   // headings per layer
+  std::vector<std::vector<double>> cost;  // best flight to layer i, heading h
+  std::vector<std::vector<std::size_t>> from;
+  std::size_t reused = 0;  // layers taken over by the last call (for tests)
+};
+
+/// How many layers plan_headings_cached would take over from `cache`.
+std::size_t reusable_layers(const HeadingCache& cache, const Pose& start,
+                            const std::vector<Point>& points, double radius, int k);
+
+/// plan_headings with k evenly spaced headings, reusing `cache`: layers
+/// before the first point that differs from the cached order (all of them
+/// when the start pose, radius or k differ) are kept; the rest are
+/// recomputed. Gives exactly plan_headings(start, points, end, radius, k).
+HeadingPlan plan_headings_cached(const Pose& start, const std::vector<Point>& points, Point end,
+                                 double radius, int k, HeadingCache& cache);
+
 }  // namespace uavroute

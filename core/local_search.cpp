@@ -225,6 +225,66 @@ std::vector<std::size_t> improve_order(Point start, const std::vector<Point>& st
   return order;
 }
 
+Length free_heading_flight(const Pose& start, const std::vector<Point>& stops,
+                           const std::vector<std::size_t>& order, Point end, double radius) {
+  Pose pose = start;
+  Length total = 0.0;
+  auto fly = [&](Point target) {
+    const DubinsPath p = dubins_to_point(pose, target, radius);
+    total += p.length();
+    pose = {target.x, target.y, p.end().heading};
+  };
+  for (std::size_t i : order)
+    fly(stops[i]);
+  fly(end);
+  return total;
+}
+
+std::vector<std::size_t> improve_order_dubins(const Pose& start, const std::vector<Point>& stops,
+                                              Point end, double radius,
+                                              const LocalSearchOptions& options) {
+  const std::size_t n = stops.size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+    order[i] = i;
+  if (n < 2) return order;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto nb = neighbour_lists(stops, std::min<std::size_t>(options.neighbours, 6));
+  double best = free_heading_flight(start, stops, order, end, radius);
+  bool improved = true;
+  while (improved) {
+    improved = false;
+    for (std::size_t s = 0; s < n && !improved; ++s) {
+      const std::size_t i =
+          static_cast<std::size_t>(std::find(order.begin(), order.end(), s) - order.begin());
+      for (std::size_t w : nb[s]) {
+        const std::size_t j =
+            static_cast<std::size_t>(std::find(order.begin(), order.end(), w) - order.begin());
+        for (const std::size_t target : {j, j + 1}) {  // before or after its neighbour
+          if (target == i || target == i + 1) continue;
+          if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                  .count() > options.time_limit_ms) {
+            return order;
+          }
+          std::vector<std::size_t> trial = order;
+          trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(i));
+          const std::size_t at = target > i ? target - 1 : target;
+          trial.insert(trial.begin() + static_cast<std::ptrdiff_t>(at), s);
+          const double len = free_heading_flight(start, stops, trial, end, radius);
+          if (len < best - 1e-9 * best) {
+            best = len;
+            order = std::move(trial);
+            improved = true;
+            break;
+          }
+        }
+        if (improved) break;
+      }
+    }
+  }
+  return order;
+}
+
 std::vector<std::vector<std::size_t>> relocate_between_routes(
     const std::vector<Point>& points, const std::vector<Point>& starts,
     const std::vector<Point>& ends, std::vector<std::vector<std::size_t>> routes,

@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "core/dubins.hpp"
 #include "core/tour.hpp"
 #include "core/types.hpp"
 
@@ -41,6 +42,20 @@ namespace uavroute {
 /// permutation of 0 .. stops.size()-1.
 std::vector<std::size_t> improve_order(Point start, const std::vector<Point>& stops, Point end,
                                        const LocalSearchOptions& options = {});
+
+/// Or-opt judged by real flight lengths, for routes whose stops are within
+/// a few turning radii of each other (where Euclidean lengths mislead):
+/// single stops move next to one of their nearest stops when the whole
+/// flight — algorithm S legs (free arrival headings) from `start` through
+/// the stops to `end` — gets shorter. O(n) Dubins paths per candidate;
+/// bounded by options.time_limit_ms. Returns a permutation of the stops.
+std::vector<std::size_t> improve_order_dubins(const Pose& start, const std::vector<Point>& stops,
+                                              Point end, double radius,
+                                              const LocalSearchOptions& options = {});
+
+/// The length of that flight for a given order.
+Length free_heading_flight(const Pose& start, const std::vector<Point>& stops,
+                           const std::vector<std::size_t>& order, Point end, double radius);
 
 /// Moves destinations between routes: a destination leaves its route where
 /// that saves more than inserting it next to one of its nearest neighbours

@@ -705,15 +705,39 @@ std::vector<std::vector<Angle>> alternating_headings(Point start, const std::vec
 
 // A route for UAV u through `seq` to `end`: headings by DP with the
 // alternating headings among the candidates (so never longer than them).
-Route build_route(const Problem& problem, std::size_t u, const std::vector<std::size_t>& seq,
-                  Point end, int k) {
+Route build_route(const Problem& problem, std::size_t u, std::vector<std::size_t> seq, Point end,
+                  int k, double dubins_ms = 50.0) {
   const Uav& uav = problem.uavs[u];
   if (uav.turn_radius <= 0.0) return fly_free_headings(problem, u, seq, end, false);
   std::vector<Point> pts;
   for (std::size_t d : seq)
     pts.push_back(problem.destinations[d].at);
-  const HeadingPlan plan = plan_headings(uav.pose, pts, end, uav.turn_radius, k,
-                                         alternating_headings(uav.pose.point(), pts, end));
+  HeadingPlan plan = plan_headings(uav.pose, pts, end, uav.turn_radius, k,
+                                   alternating_headings(uav.pose.point(), pts, end));
+  // Where the turning radius matters (legs of a few radii on average),
+  // moves are judged again by real flight lengths; that order is kept only
+  // if its planned flight is the shorter.
+  if (!pts.empty() && pts.size() <= 150) {
+    double euclid = 0.0;
+    Point at = uav.pose.point();
+    for (const Point& q : pts)
+      euclid += distance(at, q), at = q;
+    if (euclid / static_cast<double>(pts.size()) < 4.0 * uav.turn_radius) {
+      LocalSearchOptions o;
+      o.time_limit_ms = dubins_ms;
+      const auto order = improve_order_dubins(uav.pose, pts, end, uav.turn_radius, o);
+      std::vector<std::size_t> s2;
+      std::vector<Point> p2;
+      for (std::size_t i : order)
+        s2.push_back(seq[i]), p2.push_back(pts[i]);
+      HeadingPlan other = plan_headings(uav.pose, p2, end, uav.turn_radius, k,
+                                        alternating_headings(uav.pose.point(), p2, end));
+      if (other.length < plan.length) {
+        plan = std::move(other);
+        seq = std::move(s2);
+      }
+    }
+  }
   Route r;
   r.uav = u;
   r.sequence = seq;

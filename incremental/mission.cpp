@@ -156,37 +156,88 @@ bool Mission::refresh_uav(UavState& u, bool pose_changed) {
 bool Mission::improve_uav(UavState& u, double ms, int headings, std::size_t changed_at) {
   const std::vector<VertexId>& base = u.served.active ? u.served.sequence : u.sequence;
   const Point home = u.uav.home_pose().point();
+  // After a change (headings == 0), only a window of the route around the
+  // first changed position is searched, between fixed ends: cheap, and it
+  // is where the change made the order worse. The longer pass searches the
+  // whole route.
+  std::size_t lo = 0, hi = base.size();
+  if (headings == 0) {
+    constexpr std::size_t kWindow = 24;
+    lo = changed_at > kWindow ? changed_at - kWindow : 0;
+    hi = std::min(base.size(), changed_at + kWindow);
+  }
+  const Point before = lo == 0 ? u.uav.pose.point() : forest_.position(base[lo - 1]);
+  const Point after = hi == base.size() ? home : forest_.position(base[hi]);
   std::vector<Point> stops;
-  for (VertexId v : base)
-    stops.push_back(forest_.position(v));
+  for (std::size_t i = lo; i < hi; ++i)
+    stops.push_back(forest_.position(base[i]));
   LocalSearchOptions o;
   o.time_limit_ms = ms;
-  // Path position k is route position k − 1 (the start comes first).
-  for (std::size_t k = changed_at; k < changed_at + 4 && k < stops.size() + 2; ++k)
-    o.first.push_back(k);
-  UavState::Served cand;
-  for (std::size_t i : improve_order(u.uav.pose.point(), stops, home, o))
-    cand.sequence.push_back(base[i]);
-  if (headings > 0 && u.uav.turn_radius > 0.0) {
-    std::vector<Point> seq_pts;
-    for (VertexId v : cand.sequence)
-      seq_pts.push_back(forest_.position(v));
-    const HeadingPlan plan = plan_headings(u.uav.pose, seq_pts, home, u.uav.turn_radius, headings);
-    for (std::size_t i = 0; i < plan.legs.size(); ++i) {
-      const bool last = i == cand.sequence.size();
-      cand.legs.push_back({last ? kNoVertex : cand.sequence[i], plan.legs[i].word(),
-                           plan.legs[i].length(),
-                           last ? plan.legs[i].end().heading : plan.headings[i]});
-    }
-  } else {
+  std::vector<VertexId> order(base.begin(), base.begin() + static_cast<std::ptrdiff_t>(lo));
+  for (std::size_t i : improve_order(before, stops, after, o))
+    order.push_back(base[lo + i]);
+  order.insert(order.end(), base.begin() + static_cast<std::ptrdiff_t>(hi), base.end());
+  // A candidate route for an order: algorithm S legs, or the heading DP's
+  // when shorter (the full layered graph with `headings` in a longer pass;
+  // after a change, options_.change_headings re-planned from the first
+  // changed position on, the earlier layers taken from the cache).
+  const int k = headings > 0 ? headings : options_.change_headings;
+  auto fly_order = [&](const std::vector<VertexId>& seq, bool cached) {
+    UavState::Served c;
+    c.sequence = seq;
     Pose pose = u.uav.pose;
-    for (VertexId v : cand.sequence) {
-      cand.legs.push_back(fly_leg<CachedLeg>(pose, forest_.position(v), u.uav.turn_radius, v));
+    for (VertexId v : seq)
+      c.legs.push_back(fly_leg<CachedLeg>(pose, forest_.position(v), u.uav.turn_radius, v));
+    c.legs.push_back(fly_leg<CachedLeg>(pose, home, u.uav.turn_radius, kNoVertex));
+    for (const CachedLeg& l : c.legs)
+      c.length += l.length;
+    if (k > 0 && u.uav.turn_radius > 0.0) {
+      std::vector<Point> pts;
+      for (VertexId v : seq)
+        pts.push_back(forest_.position(v));
+      if (cached) {
+        const double redo = static_cast<double>(
+            pts.size() - reusable_layers(u.headings, u.uav.pose, pts, u.uav.turn_radius, k));
+        if (redo * k * k > options_.change_dp_budget) return c;  // for the idle pass
+      }
+      const HeadingPlan plan =
+          cached ? plan_headings_cached(u.uav.pose, pts, home, u.uav.turn_radius, k, u.headings)
+                 : plan_headings(u.uav.pose, pts, home, u.uav.turn_radius, k);
+      if (plan.length < c.length) {
+        c.legs.clear();
+        for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+          const bool last = i == seq.size();
+          c.legs.push_back({last ? kNoVertex : seq[i], plan.legs[i].word(), plan.legs[i].length(),
+                            last ? plan.legs[i].end().heading : plan.headings[i]});
+        }
+        c.length = plan.length;
+      }
     }
-    cand.legs.push_back(fly_leg<CachedLeg>(pose, home, u.uav.turn_radius, kNoVertex));
+    return c;
+  };
+  UavState::Served cand = fly_order(order, headings == 0);
+  // Where the turning radius matters (legs of a few radii on average), the
+  // longer pass also judges moves by real flight lengths, and keeps that
+  // order when its route is the shorter.
+  if (headings > 0 && u.uav.turn_radius > 0.0 && !order.empty() && order.size() <= 150) {
+    std::vector<Point> ordered;
+    for (VertexId v : order)
+      ordered.push_back(forest_.position(v));
+    double euclid = 0.0;
+    Point at = u.uav.pose.point();
+    for (const Point& q : ordered)
+      euclid += distance(at, q), at = q;
+    if (euclid / static_cast<double>(ordered.size()) < 4.0 * u.uav.turn_radius) {
+      LocalSearchOptions dubins_moves;
+      dubins_moves.time_limit_ms = ms;
+      std::vector<VertexId> reordered;
+      for (std::size_t i :
+           improve_order_dubins(u.uav.pose, ordered, home, u.uav.turn_radius, dubins_moves))
+        reordered.push_back(order[i]);
+      UavState::Served other = fly_order(reordered, false);
+      if (other.length < cand.length) cand = std::move(other);
+    }
   }
-  for (const CachedLeg& l : cand.legs)
-    cand.length += l.length;
   // Served only when it beats what is served now (and so MVA's route).
   if (cand.length < u.served_length() - 1e-9 * std::max(1.0, u.served_length())) {
     cand.active = true;
@@ -361,7 +412,7 @@ ChangeResult Mission::add_uav(const Uav& uav) {
   const VertexId v = forest_.insert(uav.pose.point(), true);
   if (id_of_vertex_.size() <= v) id_of_vertex_.resize(v + 1);
   id_of_vertex_[v] = uav.id;
-  UavState state{uav, v, uav.pose.point(), {}, {}, 0.0, {}};
+  UavState state{uav, v, uav.pose.point(), {}, {}, 0.0, {}, {}};
   if (!state.uav.home) state.uav.home = uav.pose;  // home is the pose at creation
   uav_by_id_.emplace(uav.id, std::move(state));
   uav_order_.push_back(uav.id);

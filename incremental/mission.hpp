@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "core/headings.hpp"
 #include "core/problem.hpp"
 #include "incremental/forest.hpp"
 
@@ -77,6 +78,13 @@ class Mission {
     // is shorter than MVA's route (which stays the guarantee).
     bool improve = false;
     double improve_ms = 2.0;
+    // Headings per destination for the per-change heading DP (0: none),
+    // re-planned from the first changed position with cached layers.
+    int change_headings = 8;
+    // ... but only when the layers to redo cost at most this many Dubins
+    // lengths ((layers after the change) × k²; ~6,000 is about a
+    // millisecond); longer re-plans wait for the idle pass.
+    double change_dp_budget = 6000.0;
   };
 
   Mission() = default;
@@ -145,6 +153,7 @@ class Mission {
       Length length = 0.0;
     } served;
     Length served_length() const { return served.active ? served.length : length; }
+    HeadingCache headings;  // the per-change heading DP's layers
   };
   struct DestState {
     Destination dest;

@@ -119,3 +119,25 @@ TEST_CASE("local search: relocation between routes", "[local_search]") {
     if (n > 20) CHECK(total(moved) < total(routes));  // round robin is easy to beat
   }
 }
+
+TEST_CASE("local search: moves judged by real flight lengths", "[local_search]") {
+  std::mt19937_64 rng(91);
+  std::uniform_real_distribution<double> u(0, 300);
+  for (int trial = 0; trial < 30; ++trial) {
+    const double r = 20.0 + trial;
+    std::vector<Point> stops(4 + trial % 20);
+    for (auto& q : stops)
+      q = {u(rng), u(rng)};
+    const Pose start{0, 0, 0.5 * trial};
+    std::vector<std::size_t> identity(stops.size());
+    for (std::size_t i = 0; i < identity.size(); ++i)
+      identity[i] = i;
+    const auto order = improve_order_dubins(start, stops, {0, 0}, r);
+    INFO("trial " << trial);
+    std::vector<std::size_t> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    REQUIRE(sorted == identity);
+    CHECK(free_heading_flight(start, stops, order, {0, 0}, r) <=
+          free_heading_flight(start, stops, identity, {0, 0}, r) + 1e-9);
+  }
+}

@@ -489,3 +489,33 @@ TEST_CASE("headings: DP with the alternating headings among its candidates",
     CHECK(sum == Approx(plan.length).epsilon(1e-12));
   }
 }
+
+TEST_CASE("headings: re-planning from the changed position equals a full plan", "[routing][headings]") {
+  std::mt19937_64 rng(89);
+  std::uniform_real_distribution<double> u(0.0, 400.0);
+  HeadingCache cache;
+  const Pose start{10, 20, 0.4};
+  const Point end{0, 0};
+  std::vector<Point> pts(30);
+  for (auto& q : pts) q = {u(rng), u(rng)};
+  std::size_t reused_total = 0;
+  for (int step = 0; step < 40; ++step) {
+    // Change one position at random (a move, an insertion or a removal).
+    const std::size_t at = std::uniform_int_distribution<std::size_t>(0, pts.size() - 1)(rng);
+    if (step % 3 == 0) {
+      pts[at] = {u(rng), u(rng)};
+    } else if (step % 3 == 1) {
+      pts.insert(pts.begin() + static_cast<std::ptrdiff_t>(at), Point{u(rng), u(rng)});
+    } else if (pts.size() > 2) {
+      pts.erase(pts.begin() + static_cast<std::ptrdiff_t>(at));
+    }
+    const HeadingPlan cached = plan_headings_cached(start, pts, end, 25.0, 8, cache);
+    const HeadingPlan full = plan_headings(start, pts, end, 25.0, 8);
+    INFO("step " << step);
+    REQUIRE(cached.length == full.length);  // the same arithmetic, bit for bit
+    REQUIRE(cached.headings == full.headings);
+    CHECK(cache.reused <= at);
+    reused_total += cache.reused;
+  }
+  CHECK(reused_total > 0);  // layers before the change were taken over
+}
