@@ -490,14 +490,16 @@ TEST_CASE("headings: DP with the alternating headings among its candidates",
   }
 }
 
-TEST_CASE("headings: re-planning from the changed position equals a full plan", "[routing][headings]") {
+TEST_CASE("headings: re-planning from the changed position equals a full plan",
+          "[routing][headings]") {
   std::mt19937_64 rng(89);
   std::uniform_real_distribution<double> u(0.0, 400.0);
   HeadingCache cache;
   const Pose start{10, 20, 0.4};
   const Point end{0, 0};
   std::vector<Point> pts(30);
-  for (auto& q : pts) q = {u(rng), u(rng)};
+  for (auto& q : pts)
+    q = {u(rng), u(rng)};
   std::size_t reused_total = 0;
   for (int step = 0; step < 40; ++step) {
     // Change one position at random (a move, an insertion or a removal).
