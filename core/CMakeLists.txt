@@ -4,7 +4,6 @@ add_library(uavroute_core STATIC
   geometry.cpp
   dubins.cpp
   mst.cpp
-  delaunay.cpp
   tour.cpp
   held_karp.cpp
   lemon_matching.cpp
@@ -16,10 +15,19 @@ add_library(uavroute_core STATIC
 # LEMON 1.3 needs std::allocator::construct, which C++20 removed: its one
 # translation unit is C++17 (the later -std flag wins).
 set_source_files_properties(lemon_matching.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+# CGAL needs -frounding-math (its interval arithmetic changes the rounding
+# mode), which also stops the compiler folding constants such as 1.0 / 120:
+# the one translation unit that includes CGAL is built apart, so the flag
+# stays off the hot geometry (Dubins, tours, local search).
+add_library(uavroute_core_cgal OBJECT delaunay.cpp)
+target_include_directories(uavroute_core_cgal PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavroute_core_cgal PRIVATE CGAL::CGAL Eigen3::Eigen uavroute_warnings)
+target_compile_features(uavroute_core_cgal PRIVATE cxx_std_20)
+target_compile_options(uavroute_core_cgal PRIVATE -fno-math-errno)
 target_include_directories(uavroute_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavroute_core
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL lemon::lemon uavroute_warnings)
+  PRIVATE uavroute_core_cgal lemon::lemon uavroute_warnings)
 target_compile_features(uavroute_core PUBLIC cxx_std_20)
 # Math functions never set errno here (inputs are checked first), so sqrt and
 # friends can compile to single instructions on the hot paths.

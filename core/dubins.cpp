@@ -34,6 +34,18 @@ void check_inputs(const Pose& from, const Pose& to, double radius) {
 // Normalised segment lengths (t, p, q) of one word, in turning radii.
 using Tpq = std::array<double, 3>;
 
+// The rounding tolerance of the closed forms, in turning radii. Offsets
+// between turning circles below it are rounding (of the inputs, whose
+// coordinates carry ~1e-16 relative error, or of a heading turned by a few
+// units in the last place), not geometry, and within it the shorter reading
+// wins: circles that coincide are one circle (the first arc is 0), and
+// circles whose inner tangent came out with p² a hair below 0 touch (p = 0).
+// The Dubins distance jumps by a full turn at such configurations; a loop
+// made of rounding would be an artefact. Both methods use the same rule.
+inline double coincidence_tolerance(const Pose& from, double inv_r) {
+  return 1e-13 * (1.0 + (std::fabs(from.x) + std::fabs(from.y)) * inv_r);
+}
+
 }  // namespace
 
 struct DubinsPathAccess {
@@ -54,6 +66,7 @@ DubinsPath make_path(const Pose& from, double r, DubinsWord w, const Tpq& tpq) {
 // headings become alpha and beta (Shkel & Lumelsky, 2001).
 struct AngleFrame {
   double d, alpha, beta, sa, ca, sb, cb, cab;
+  double tol;  // coincidence_tolerance
 };
 
 AngleFrame angle_frame(const Pose& from, const Pose& to, double r) {
@@ -70,6 +83,7 @@ AngleFrame angle_frame(const Pose& from, const Pose& to, double r) {
   f.sb = std::sin(f.beta);
   f.cb = std::cos(f.beta);
   f.cab = std::cos(f.alpha - f.beta);
+  f.tol = coincidence_tolerance(from, 1.0 / r);
   return f;
 }
 
@@ -78,33 +92,35 @@ std::optional<Tpq> word_by_angles(const AngleFrame& f, DubinsWord w) {
   const double d2 = d * d;
   switch (w) {
     case DubinsWord::LSL: {
-      const double p2 = 2.0 + d2 - 2.0 * f.cab + 2.0 * d * (f.sa - f.sb);
-      if (p2 < 0.0) return std::nullopt;
-      // Coincident circles (a zero vector) are a pure arc: take t = 0.
+      // p² = |v|² ≥ 0: a negative value is rounding.
+      const double p2 = std::max(0.0, 2.0 + d2 - 2.0 * f.cab + 2.0 * d * (f.sa - f.sb));
+      // Coincident circles are a pure arc: take t = 0.
       const double vx = d + f.sa - f.sb;
       const double vy = f.cb - f.ca;
-      const double phi = (vx == 0.0 && vy == 0.0) ? f.alpha : std::atan2(vy, vx);
+      const bool one_circle = vx * vx + vy * vy <= f.tol * f.tol;
+      const double phi = one_circle ? f.alpha : std::atan2(vy, vx);
       return Tpq{mod2pi(phi - f.alpha), std::sqrt(p2), mod2pi(f.beta - phi)};
     }
     case DubinsWord::RSR: {
-      const double p2 = 2.0 + d2 - 2.0 * f.cab + 2.0 * d * (f.sb - f.sa);
-      if (p2 < 0.0) return std::nullopt;
+      const double p2 = std::max(0.0, 2.0 + d2 - 2.0 * f.cab + 2.0 * d * (f.sb - f.sa));
       const double vx = d - f.sa + f.sb;
       const double vy = f.ca - f.cb;
-      const double phi = (vx == 0.0 && vy == 0.0) ? f.alpha : std::atan2(vy, vx);
+      const bool one_circle = vx * vx + vy * vy <= f.tol * f.tol;
+      const double phi = one_circle ? f.alpha : std::atan2(vy, vx);
       return Tpq{mod2pi(f.alpha - phi), std::sqrt(p2), mod2pi(phi - f.beta)};
     }
     case DubinsWord::LSR: {
+      // Circles overlapping by less than the tolerance touch: p = 0.
       const double p2 = -2.0 + d2 + 2.0 * f.cab + 2.0 * d * (f.sa + f.sb);
-      if (p2 < 0.0) return std::nullopt;
-      const double p = std::sqrt(p2);
+      if (p2 < -4.0 * f.tol) return std::nullopt;
+      const double p = std::sqrt(std::max(0.0, p2));
       const double phi = std::atan2(-f.ca - f.cb, d + f.sa + f.sb) - std::atan2(-2.0, p);
       return Tpq{mod2pi(phi - f.alpha), p, mod2pi(phi - f.beta)};
     }
     case DubinsWord::RSL: {
       const double p2 = -2.0 + d2 + 2.0 * f.cab - 2.0 * d * (f.sa + f.sb);
-      if (p2 < 0.0) return std::nullopt;
-      const double p = std::sqrt(p2);
+      if (p2 < -4.0 * f.tol) return std::nullopt;
+      const double p = std::sqrt(std::max(0.0, p2));
       const double phi = std::atan2(f.ca + f.cb, d - f.sa - f.sb) - std::atan2(2.0, p);
       return Tpq{mod2pi(f.alpha - phi), p, mod2pi(f.beta - phi)};
     }
@@ -176,12 +192,18 @@ inline void fast_sincos(double x, double& s, double& c) {
   constexpr double kStep = kPi / 128;
   constexpr double kStepHi = 0.02454369259066879749298095703125;  // 28 significant bits
   constexpr double kStepLo = kStep - kStepHi;
-  const double kf = std::nearbyint(x * (1.0 / kStep));
+  // Round x / step to the nearest integer by adding 1.5 · 2^52: the sum's
+  // last mantissa bits are then that integer (plus 2^51, a multiple of 256).
+  // std::nearbyint would be a library call on baseline x86-64.
+  constexpr double kRound = 6755399441055744.0;  // 1.5 · 2^52
+  const double shifted = x * (1.0 / kStep) + kRound;
+  const double kf = shifted - kRound;
   const double u = (x - kf * kStepHi) - kf * kStepLo;
-  const int k = static_cast<int>(kf) & 255;  // the angle k·π/128 mod 2π
+  // The angle k·π/128 mod 2π.
+  const auto k = static_cast<std::size_t>(std::bit_cast<std::uint64_t>(shifted) & 255);
   // Table lookups, not a switch on the quadrant: the quadrant is a coin flip.
-  const double sk = kTrig.sin_steps[static_cast<std::size_t>(k)];
-  const double ck = kTrig.sin_steps[static_cast<std::size_t>((k + 64) & 255)];
+  const double sk = kTrig.sin_steps[k];
+  const double ck = kTrig.sin_steps[(k + 64) & 255];
   const double u2 = u * u;
   const double su =
       u * (1.0 + u2 * (-1.0 / 6 + u2 * (1.0 / 120 + u2 * (-1.0 / 5040 + u2 * (1.0 / 362880)))));
@@ -218,7 +240,8 @@ inline double fast_arg2pi(double x, double y) {
   // u − u³/3 + … + u⁹/9 by Estrin's scheme: the terms are combined in a
   // tree, not a chain, which halves the latency of the series.
   const double u4 = u2 * u2;
-  const double series = u * ((1.0 - u2 / 3) + u4 * ((1.0 / 5 - u2 / 7) + u4 * (1.0 / 9)));
+  const double series =
+      u * ((1.0 - u2 * (1.0 / 3)) + u4 * ((1.0 / 5 - u2 * (1.0 / 7)) + u4 * (1.0 / 9)));
   const double r = kTrig.atan_steps[static_cast<std::size_t>(j)] + series;
   const std::size_t octant =
       static_cast<std::size_t>((steep_mask & 1) | ((std::bit_cast<std::uint64_t>(x) >> 63) << 1) |
@@ -253,169 +276,194 @@ inline double wrap_twice(double a) {
 }
 
 // ---------------------------------------------------------------------------
-// The fast method works in the same frame but with unit vectors instead of
-// angles: a = (cos α, sin α), b = (cos β, sin β) come from products of the
-// headings' sines and cosines with the chord's direction, so no atan2 is
-// needed to set up; see fast_shortest for how words are bounded and chosen.
-struct VectorFrame {
-  double d, sa, ca, sb, cb, cab;
-  double turn;  // th1 - th0 reduced to [0, 2π): the net left turn
-};
-
-VectorFrame vector_frame(const Pose& from, const Pose& to, double r) {
-  const double dx = to.x - from.x;
-  const double dy = to.y - from.y;
-  const double dist = std::sqrt(dx * dx + dy * dy);
-  double ux = 1.0;
-  double uy = 0.0;
-  if (dist > 0.0) {
-    ux = dx / dist;
-    uy = dy / dist;
-  }
-  double s0, c0, s1, c1;
-  fast_sincos(from.heading, s0, c0);
-  fast_sincos(to.heading, s1, c1);
-  VectorFrame f{};
-  f.d = dist / r;
-  // Rotating a heading by -θ, with (cos θ, sin θ) = (ux, uy).
-  f.ca = c0 * ux + s0 * uy;
-  f.sa = s0 * ux - c0 * uy;
-  f.cb = c1 * ux + s1 * uy;
-  f.sb = s1 * ux - c1 * uy;
-  f.cab = f.ca * f.cb + f.sa * f.sb;
-  f.turn = mod2pi(to.heading - from.heading);
-  return f;
-}
-
+// The fast method needs no chord frame. Every quantity of the closed forms
+// is a vector between turning-circle centres, in radii and in world
+// coordinates, and every arc of a word is the angle of a complex product
+// with the start heading h0 = (cos th0, sin th0). With D = (to − from) / r
+// and the left normal n(h) = (−sin, cos) of a heading:
+//   LSL  v = D + n(h1) − n(h0)   p = |v|           t = arg(v · conj h0)
+//   RSR  v = D − n(h1) + n(h0)   p = |v|           t = arg(h0 · conj v)
+//   LSR  w = D − n(h1) − n(h0)   p = √(|w|² − 4)   t = arg(w · (p + 2i) · conj h0)
+//   RSL  w = D + n(h1) + n(h0)   p = √(|w|² − 4)   t = arg(h0 · conj w · (p + 2i))
+//   RLR on RSR's v and LRL on LSL's v, when |v| ≤ 4: c = 1 − |v|² / 8, the
+//   middle arc is mid = 2π − acos c, and t = arg(z) + mid / 2 with z RSR's
+//   (LSL's) product;
+// and with δ = th1 − th0 in [0, 2π), the last arc follows from t:
+//   LSL q = δ − t, LSR q = t − δ, RSL q = t + δ, RSR q = −δ − t,
+//   RLR q = −δ − t + mid, LRL q = δ − t + mid   (all mod 2π).
+//
+// How the words are decided, cheapest first:
+//   - LSL's arcs sum to δ, or to δ + 2π exactly when t passes δ: a cross
+//     product decides, so LSL's length needs no arctangent; RSR likewise
+//     with 2π − δ. The shorter of the two is the first best;
+//   - a mixed word turns at least the net heading change the short way,
+//     t + q ≥ min(δ, 2π − δ) (as q ≡ t ∓ δ), so it is evaluated (one
+//     arctangent) only when p plus that undercuts the best;
+//   - a CCC word's middle arc is 2π − acos(1 − s²/8) for end circles s
+//     apart, and its other arcs add up to the net turn plus that arc, mod
+//     2π: a bound with no arctangent (ccc_bound), and two arctangents only
+//     when it undercuts the best;
+//   - the winner's arcs are computed at the end (one arctangent if it is
+//     LSL or RSR).
 struct Best {
   DubinsWord word;
   Tpq tpq;
 };
 
 // 1.0 when the angle of z in [0, 2π) exceeds that of w by more than
-// rounding, 0.0 otherwise (a tie counts as "not more": bounds stay below).
-inline double angle_exceeds(double zx, double zy, double wx, double wy) {
+// rounding, 0.0 otherwise (a tie counts as "not more", as the arcs' snap to
+// 0 does). w_lower says whether w's angle is in [π, 2π): the caller knows it
+// from the reduced angle itself, which keeps a w within rounding of the
+// positive x axis on the side the angle says.
+inline double angle_exceeds(double zx, double zy, double wx, double wy, bool w_lower) {
   // Upper half plane [0, π) is 0, lower [π, 2π) is 1. Written with & and |
   // on comparisons so that it compiles to flag arithmetic, not branches.
   const bool hz = (zy < 0.0) | ((zy == 0.0) & (zx < 0.0));
-  const bool hw = (wy < 0.0) | ((wy == 0.0) & (wx < 0.0));
   const double cross = wx * zy - wy * zx;  // > 0: z is counter-clockwise of w
   const bool ccw =
       cross > 1e-14 * (std::fabs(zx) + std::fabs(zy)) * (std::fabs(wx) + std::fabs(wy));
-  return static_cast<double>((hz & !hw) | ((hz == hw) & ccw));
+  return static_cast<double>((hz & !w_lower) | ((hz == w_lower) & ccw));
 }
 
-// The fast method: the same six words as the baseline, with every angle
-// difference of the closed forms done as a complex product (only two
-// sincos, for the headings), and a bound that decides most words without
-// any arctangent. In kPoseWords order (LSL, LSR, RSL, RSR, RLR, LRL), z is
-// the complex number whose angle is the first arc t (shifted by half the
-// middle arc for CCC words) and, with δ = th1 − th0,
-//   LSL q = δ − t, LSR q = t − δ, RSL q = t + δ, RSR q = −δ − t,
-//   RLR q = −δ − t + mid, LRL q = δ − t + mid   (all mod 2π).
-// Lower bounds, in radii:
-//   - LSL is p + δ, plus a full turn exactly when t passes δ: a cross
-//     product decides, so the bound is the length; RSR likewise with 2π − δ;
-//   - a mixed word turns at least the net heading change the short way:
-//     t + q ≥ min(δ, 2π − δ), since q ≡ t ∓ δ;
-//   - a CCC word's middle arc is longer than π.
-// The word with the least bound is evaluated exactly (one fast_arg2pi),
-// then any other whose bound undercuts the best length so far.
-Best fast_shortest(const VectorFrame& f) {
-  constexpr double kQSign[6] = {-1.0, 1.0, 1.0, -1.0, -1.0, -1.0};
-  const double inf = std::numeric_limits<double>::infinity();
-  const double delta = f.turn;
-  const double right_turn = wrap_once_up(-delta);
-  const double qconst[6] = {delta, -delta, delta, -delta, -delta, delta};
-  const double d = f.d;
-  const double d2 = d * d;
-  double zx[6], zy[6], body[6], bound[6];
-  // (cos δ, sin δ) = b · conj(a).
-  const double ex = f.cb * f.ca + f.sb * f.sa;
-  const double ey = f.sb * f.ca - f.cb * f.sa;
-  {  // LSL: v = (d + sa − sb, cb − ca), p = |v|, z = v · conj(a).
-    const double vx = d + f.sa - f.sb;
-    const double vy = f.cb - f.ca;
-    body[0] = std::sqrt(vx * vx + vy * vy);
-    zx[0] = vx * f.ca + vy * f.sa;
-    zy[0] = vy * f.ca - vx * f.sa;
-    bound[0] = body[0] + delta + kTwoPi * angle_exceeds(zx[0], zy[0], ex, ey);
+class FastDubins {
+ public:
+  FastDubins(const Pose& from, const Pose& to, double r) {
+    const double inv_r = 1.0 / r;
+    const double dx = (to.x - from.x) * inv_r;
+    const double dy = (to.y - from.y) * inv_r;
+    double s1, c1;
+    fast_sincos(from.heading, s0_, c0_);
+    fast_sincos(to.heading, s1, c1);
+    delta_ = mod2pi(to.heading - from.heading);
+    right_turn_ = wrap_once_up(-delta_);
+    // (cos δ, sin δ) = h1 · conj(h0).
+    ex_ = c1 * c0_ + s1 * s0_;
+    ey_ = s1 * c0_ - c1 * s0_;
+    lx_ = dx - s1 + s0_;
+    ly_ = dy + c1 - c0_;
+    rx_ = dx + s1 - s0_;
+    ry_ = dy - c1 + c0_;
+    mx_[0] = dx + s1 + s0_;  // LSR's w
+    my_[0] = dy - c1 - c0_;
+    mx_[1] = dx - s1 - s0_;  // RSL's w
+    my_[1] = dy + c1 + c0_;
+    ln2_ = lx_ * lx_ + ly_ * ly_;
+    rn2_ = rx_ * rx_ + ry_ * ry_;
+    tol_ = coincidence_tolerance(from, inv_r);
+    l_one_ = ln2_ <= tol_ * tol_;
+    r_one_ = rn2_ <= tol_ * tol_;
   }
-  {  // RSR: v = (d − sa + sb, ca − cb), z = a · conj(v); e^{i(2π−δ)} = conj(e^{iδ}).
-    const double vx = d - f.sa + f.sb;
-    const double vy = f.ca - f.cb;
-    body[3] = std::sqrt(vx * vx + vy * vy);
-    zx[3] = f.ca * vx + f.sa * vy;
-    zy[3] = f.sa * vx - f.ca * vy;
-    bound[3] = body[3] + right_turn + kTwoPi * angle_exceeds(zx[3], zy[3], ex, -ey);
+
+  Best shortest() const {
+    const double lp = std::sqrt(ln2_);
+    const double rp = std::sqrt(rn2_);
+    // One circle (l_one_, r_one_) is a rare, predictable branch.
+    const double lsl =
+        lp + delta_ +
+        (l_one_ ? 0.0 : kTwoPi * angle_exceeds(lsl_zx(), lsl_zy(), ex_, ey_, delta_ >= kPi));
+    const double rsr =
+        rp + right_turn_ +
+        (r_one_ ? 0.0 : kTwoPi * angle_exceeds(rsr_zx(), rsr_zy(), ex_, -ey_, right_turn_ >= kPi));
+    DubinsWord word = rsr < lsl ? DubinsWord::RSR : DubinsWord::LSL;
+    double best_len = std::min(lsl, rsr);
+    Tpq best{};
+    auto offer = [&](DubinsWord w, const Tpq& tpq) {
+      const double len = tpq[0] + tpq[1] + tpq[2];
+      if (len < best_len) {
+        best_len = len;
+        word = w;
+        best = tpq;
+      }
+    };
+    // A bound must undercut by more than rounding to be worth evaluating.
+    constexpr double kMargin = 1.0 - 1e-12;
+    const double short_turn = std::min(delta_, right_turn_);
+    for (int k = 0; k < 2; ++k) {
+      const double room = best_len * kMargin - short_turn;  // best_len ≥ short_turn
+      // Circles overlapping by less than the tolerance touch (p = 0).
+      const double p2 = mx_[k] * mx_[k] + my_[k] * my_[k] - 4.0;
+      if (p2 >= -4.0 * tol_ && room > 0.0 && p2 < room * room) {
+        offer(k == 0 ? DubinsWord::LSR : DubinsWord::RSL, mixed(k, std::sqrt(std::max(0.0, p2))));
+      }
+    }
+    // CCC words exist only when the end circles are at most 4r apart.
+    if (rn2_ <= 16.0 && ccc_bound(rp, right_turn_) < best_len * kMargin) {
+      offer(DubinsWord::RLR, ccc(false));
+    }
+    if (ln2_ <= 16.0 && ccc_bound(lp, delta_) < best_len * kMargin) {
+      offer(DubinsWord::LRL, ccc(true));
+    }
+    if (word == DubinsWord::LSL) {
+      const double t = lsl_t();
+      best = {t, lp, wrap_twice(delta_ - t)};
+    } else if (word == DubinsWord::RSR) {
+      const double t = rsr_t();
+      best = {t, rp, wrap_twice(-delta_ - t)};
+    }
+    return {word, best};
   }
-  const double short_turn = std::min(delta, right_turn);
-  {  // LSR: w = (d + sa + sb, −ca − cb), u = (p, −2), z = w · conj(u) · conj(a).
-    const double p2 = -2.0 + d2 + 2.0 * f.cab + 2.0 * d * (f.sa + f.sb);
-    bound[1] = inf;
-    if (p2 >= 0.0) {
-      const double p = std::sqrt(p2);
-      const double wx = d + f.sa + f.sb;
-      const double wy = -f.ca - f.cb;
+
+ private:
+  double lsl_zx() const { return lx_ * c0_ + ly_ * s0_; }
+  double lsl_zy() const { return ly_ * c0_ - lx_ * s0_; }
+  double rsr_zx() const { return c0_ * rx_ + s0_ * ry_; }
+  double rsr_zy() const { return s0_ * rx_ - c0_ * ry_; }
+  // The first arc of LSL and RSR (0 on one circle), the shift of LRL's and RLR's.
+  double lsl_t() const { return l_one_ ? 0.0 : snap_angle(fast_arg2pi(lsl_zx(), lsl_zy())); }
+  double rsr_t() const { return r_one_ ? 0.0 : snap_angle(fast_arg2pi(rsr_zx(), rsr_zy())); }
+
+  // LSR (k = 0) or RSL (k = 1) with straight length p.
+  Tpq mixed(int k, double p) const {
+    const double wx = mx_[k];
+    const double wy = my_[k];
+    double zx, zy;
+    if (k == 0) {  // z = w · (p + 2i) · conj(h0)
       const double ux = wx * p - wy * 2.0;
       const double uy = wy * p + wx * 2.0;
-      body[1] = p;
-      zx[1] = ux * f.ca + uy * f.sa;
-      zy[1] = uy * f.ca - ux * f.sa;
-      bound[1] = p + short_turn;
+      zx = ux * c0_ + uy * s0_;
+      zy = uy * c0_ - ux * s0_;
+    } else {  // z = h0 · conj(w) · (p + 2i)
+      const double ax = c0_ * wx + s0_ * wy;
+      const double ay = s0_ * wx - c0_ * wy;
+      zx = ax * p - ay * 2.0;
+      zy = ay * p + ax * 2.0;
     }
+    const double t = snap_angle(fast_arg2pi(zx, zy));
+    return {t, p, wrap_twice(k == 0 ? t - delta_ : t + delta_)};
   }
-  {  // RSL: w = (d − sa − sb, ca + cb), u = (p, 2), z = a · conj(w) · u.
-    const double p2 = -2.0 + d2 + 2.0 * f.cab - 2.0 * d * (f.sa + f.sb);
-    bound[2] = inf;
-    if (p2 >= 0.0) {
-      const double p = std::sqrt(p2);
-      const double wx = d - f.sa - f.sb;
-      const double wy = f.ca + f.cb;
-      const double ax = f.ca * wx + f.sa * wy;
-      const double ay = f.sa * wx - f.ca * wy;
-      body[2] = p;
-      zx[2] = ax * p - ay * 2.0;
-      zy[2] = ay * p + ax * 2.0;
-      bound[2] = p + short_turn;
-    }
+
+  // A lower bound on LRL (RLR) from the distance s ≤ 4 between its end
+  // circles and the net turn δ' = δ (2π − δ). The middle arc is 2π − a with
+  // a = acos(1 − s²/8) = 2 asin(y), y = s/4, and asin(y) ≤ y + (π/2 − 1) y³
+  // on [0, 1] (equal at both ends; their difference falls, then rises), so
+  // a ≤ â := 2y + (π − 2) y³. The other arcs add up to δ' + mid mod 2π, so
+  // t + q ≥ (δ' + mid) mod 2π, and the least of mid + ((δ' + mid) mod 2π)
+  // over a ∈ [0, â] is 2π − â + |δ' − â|: the expression falls as a grows.
+  static double ccc_bound(double s, double turn) {
+    const double y = 0.25 * s;
+    const double a_hi = y * (2.0 + (kPi - 2.0) * y * y);
+    return kTwoPi - a_hi + std::fabs(turn - a_hi);
   }
-  // CCC words exist only when the end circles are within 4r of each other,
-  // which needs d < 4; body keeps c until the middle arc is needed.
-  bound[4] = bound[5] = inf;
-  if (d < 4.0) {
-    const double c4 = (6.0 - d2 + 2.0 * f.cab + 2.0 * d * (f.sa - f.sb)) / 8.0;
-    const double c5 = (6.0 - d2 + 2.0 * f.cab + 2.0 * d * (f.sb - f.sa)) / 8.0;
-    if (std::fabs(c4) <= 1.0) bound[4] = kPi, body[4] = c4, zx[4] = zx[3], zy[4] = zy[3];
-    if (std::fabs(c5) <= 1.0) bound[5] = kPi, body[5] = c5, zx[5] = zx[0], zy[5] = zy[0];
-  }
-  auto exact = [&](int i) -> Tpq {
-    const double t0 = snap_angle(fast_arg2pi(zx[i], zy[i]));
-    if (i < 4) return {t0, body[i], wrap_twice(kQSign[i] * t0 + qconst[i])};
-    // The middle arc is 2π − acos(c); acos(c) is the angle of
-    // (c, √((1 − c)(1 + c))), the product keeping precision near ±1.
-    const double c = body[i];
+
+  // LRL on LSL's centres, or RLR on RSR's; the centres are at most 4r apart.
+  Tpq ccc(bool lrl) const {
+    const double c = 1.0 - (lrl ? ln2_ : rn2_) * 0.125;
+    // acos(c) is the angle of (c, √((1 − c)(1 + c))), the product keeping
+    // precision near ±1.
     const double mid = snap_angle(kTwoPi - fast_arg2pi(c, std::sqrt((1.0 - c) * (1.0 + c))));
-    const double t = wrap_once_down(t0 + mid / 2.0);
-    return {t, mid, wrap_twice(kQSign[i] * t + qconst[i] + mid)};
-  };
-  int first = 0;
-  for (int i = 1; i < 6; ++i)
-    first = bound[i] < bound[first] ? i : first;
-  Best best{kPoseWords[static_cast<std::size_t>(first)], exact(first)};
-  double best_len = best.tpq[0] + best.tpq[1] + best.tpq[2];
-  bound[first] = inf;
-  for (int i = 0; i < 6; ++i) {
-    if (!(bound[i] < best_len - 1e-12 * best_len)) continue;  // cannot be shorter
-    const Tpq tpq = exact(i);
-    const double len = tpq[0] + tpq[1] + tpq[2];
-    if (len < best_len) {
-      best_len = len;
-      best = {kPoseWords[static_cast<std::size_t>(i)], tpq};
-    }
+    const double t = wrap_once_down((lrl ? lsl_t() : rsr_t()) + mid / 2.0);
+    return {t, mid, wrap_twice((lrl ? delta_ : -delta_) - t + mid)};
   }
-  return best;
-}
+
+  double c0_, s0_;             // the start heading h0
+  double delta_, right_turn_;  // δ and 2π − δ (0 for δ = 0)
+  double ex_, ey_;             // (cos δ, sin δ)
+  double lx_, ly_, rx_, ry_;   // LSL's and RSR's v
+  double mx_[2], my_[2];       // LSR's and RSL's w
+  double ln2_, rn2_;           // |v|² of LSL and RSR
+  double tol_;                 // coincidence_tolerance
+  bool l_one_, r_one_;         // LSL's, RSR's circles coincide
+};
 
 }  // namespace
 
@@ -521,13 +569,13 @@ std::vector<Pose> DubinsPath::sample(Length step) const {
 
 DubinsPath dubins_shortest(const Pose& from, const Pose& to, double radius) {
   check_inputs(from, to, radius);
-  const Best b = fast_shortest(vector_frame(from, to, radius));
+  const Best b = FastDubins(from, to, radius).shortest();
   return make_path(from, radius, b.word, b.tpq);
 }
 
 Length dubins_distance(const Pose& from, const Pose& to, double radius) {
   check_inputs(from, to, radius);
-  const Best b = fast_shortest(vector_frame(from, to, radius));
+  const Best b = FastDubins(from, to, radius).shortest();
   // Summed as DubinsPath::length() sums, so both give the same double.
   return b.tpq[0] * radius + b.tpq[1] * radius + b.tpq[2] * radius;
 }

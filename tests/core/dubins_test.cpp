@@ -182,6 +182,83 @@ TEST_CASE("dubins: 12,000 random pairs against the baseline and the theorem", "[
   }
 }
 
+TEST_CASE("dubins: close pairs, where CCC words win, against the baseline", "[dubins]") {
+  // Separations up to 4r: the fast method skips CCC words by a bound on
+  // their middle arc and mixed words by their least turn; a bound that
+  // overshot would lose the optimum here.
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int ccc_wins = 0;
+  int mixed_wins = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double r = 0.1 * std::pow(1000.0, u(rng));
+    const double dist = 4.0 * r * u(rng);
+    const double dir = kTwoPi * u(rng);
+    const Pose a{100.0 * (u(rng) - 0.5), 100.0 * (u(rng) - 0.5), kTwoPi * u(rng) - kPi};
+    const Pose b{a.x + dist * std::cos(dir), a.y + dist * std::sin(dir), kTwoPi * u(rng) - kPi};
+    const double scale = dist + r;
+    const DubinsPath fast = dubins_shortest(a, b, r);
+    const DubinsPath all = dubins_shortest_all_words(a, b, r);
+    INFO("case " << i << " fast " << word_name(fast.word()) << " all " << word_name(all.word()));
+    REQUIRE(std::fabs(fast.length() - all.length()) <= 1e-9 * scale);
+    REQUIRE(pose_gap(fast.end(), b) <= 1e-6 * std::max(1.0, scale));
+    const DubinsWord w = fast.word();
+    ccc_wins += (w == DubinsWord::RLR || w == DubinsWord::LRL);
+    mixed_wins += (w == DubinsWord::LSR || w == DubinsWord::RSL);
+  }
+  // The set exercises every kind of winner.
+  CHECK(ccc_wins > 2000);
+  CHECK(mixed_wins > 2000);
+}
+
+TEST_CASE("dubins: degenerate alignments agree with the baseline", "[dubins]") {
+  // The fast method decides LSL's and RSR's lengths by a cross product
+  // (does the first arc pass the net turn δ?), without an arctangent. Where
+  // that test is a tie — equal or opposite headings to the last bit, goals
+  // dead ahead or behind, goals on a turning circle, coincident circles —
+  // the decided length must still be the one the arcs give.
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // Heading offsets: exact, a few units in the last place (rounding: the
+  // circles count as one, see coincidence_tolerance in core/dubins.cpp), and
+  // a real turn. Offsets near the 1e-12 snap of arcs are left out: there the
+  // answer may flip between 0 and a full loop, in either method.
+  const double tiny[] = {0.0, 1e-17, -1e-17, 1e-15, -1e-15, 1e-14, -1e-14, 1e-4, -1e-4};
+  int checked = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double r = 0.1 * std::pow(1000.0, u(rng));
+    const Pose a{100.0 * (u(rng) - 0.5), 100.0 * (u(rng) - 0.5), kTwoPi * u(rng) - kPi};
+    const double ca = std::cos(a.heading);
+    const double sa = std::sin(a.heading);
+    const double along = r * 8.0 * (u(rng) - 0.5);
+    std::vector<Point> goals = {
+        {a.x + along * ca, a.y + along * sa},  // dead ahead or behind
+        {a.x - r * sa + r * std::cos(kTwoPi * u(rng)),
+         a.y + r * ca + r * std::sin(kTwoPi * u(rng))},  // near the left circle
+        {a.x, a.y},                                      // the start itself
+        {a.x + 2 * r * sa, a.y - 2 * r * ca},            // across the right circle
+    };
+    for (const Point& g : goals) {
+      for (const double base : {0.0, kPi / 2, kPi, 3 * kPi / 2}) {
+        for (const double eps : tiny) {
+          const Pose b{g.x, g.y, a.heading + base + eps};
+          const double scale = distance(a.point(), b.point()) + r;
+          const DubinsPath fast = dubins_shortest(a, b, r);
+          const DubinsPath all = dubins_shortest_all_words(a, b, r);
+          INFO("case " << i << " goal " << (&g - goals.data()) << " base " << base << " eps " << eps
+                       << " fast " << word_name(fast.word()) << " " << fast.length() << " all "
+                       << word_name(all.word()) << " " << all.length());
+          REQUIRE(std::fabs(fast.length() - all.length()) <= 1e-9 * scale);
+          REQUIRE(dubins_distance(a, b, r) == fast.length());
+          REQUIRE(pose_gap(fast.end(), b) <= 1e-6 * std::max(1.0, scale));
+          ++checked;
+        }
+      }
+    }
+  }
+  CHECK(checked == 300 * 4 * 4 * 9);
+}
+
 TEST_CASE("dubins: agrees with the geometric oracle", "[dubins][oracle]") {
   std::mt19937_64 rng(11);
   for (int i = 0; i < 5000; ++i) {
