@@ -1,10 +1,14 @@
 // Shortest Dubins path: the six-word baseline against the fast method,
-// on the same pre-drawn pose pairs in the same run.
+// on the same pre-drawn pose pairs in the same run; the ratios are printed
+// at the end.
 //   build/bin/dubins_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "core/dubins.hpp"
@@ -65,4 +69,42 @@ BENCHMARK(BM_six_words)->Arg(4)->Arg(50);
 BENCHMARK(BM_fast)->Arg(4)->Arg(50);
 BENCHMARK(BM_fast_length_only)->Arg(4)->Arg(50);
 
-BENCHMARK_MAIN();
+namespace {
+
+// The console output, plus each run's time per call kept by name (the
+// median when repetitions are aggregated, else the last run).
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  RatioReporter() : ConsoleReporter(OO_Tabular) {}
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      ns_[r.run_name.str()] = r.GetAdjustedRealTime();
+    }
+  }
+  void print_ratios() const {
+    for (const char* arg : {"4", "50"}) {
+      const auto base = ns_.find(std::string("BM_six_words/") + arg);
+      const auto fast = ns_.find(std::string("BM_fast/") + arg);
+      if (base == ns_.end() || fast == ns_.end()) continue;
+      std::printf("ratio six words / fast, separations up to %s r: %.2fx\n", arg,
+                  base->second / fast->second);
+    }
+  }
+
+ private:
+  std::map<std::string, double> ns_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print_ratios();
+  benchmark::Shutdown();
+  return 0;
+}
