@@ -310,21 +310,6 @@ struct Best {
   Tpq tpq;
 };
 
-// 1.0 when the angle of z in [0, 2π) exceeds that of w by more than
-// rounding, 0.0 otherwise (a tie counts as "not more", as the arcs' snap to
-// 0 does). w_lower says whether w's angle is in [π, 2π): the caller knows it
-// from the reduced angle itself, which keeps a w within rounding of the
-// positive x axis on the side the angle says.
-inline double angle_exceeds(double zx, double zy, double wx, double wy, bool w_lower) {
-  // Upper half plane [0, π) is 0, lower [π, 2π) is 1. Written with & and |
-  // on comparisons so that it compiles to flag arithmetic, not branches.
-  const bool hz = (zy < 0.0) | ((zy == 0.0) & (zx < 0.0));
-  const double cross = wx * zy - wy * zx;  // > 0: z is counter-clockwise of w
-  const bool ccw =
-      cross > 1e-14 * (std::fabs(zx) + std::fabs(zy)) * (std::fabs(wx) + std::fabs(wy));
-  return static_cast<double>((hz & !w_lower) | ((hz == w_lower) & ccw));
-}
-
 class FastDubins {
  public:
   FastDubins(const Pose& from, const Pose& to, double r) {
@@ -358,12 +343,9 @@ class FastDubins {
     const double lp = std::sqrt(ln2_);
     const double rp = std::sqrt(rn2_);
     // One circle (l_one_, r_one_) is a rare, predictable branch.
-    const double lsl =
-        lp + delta_ +
-        (l_one_ ? 0.0 : kTwoPi * angle_exceeds(lsl_zx(), lsl_zy(), ex_, ey_, delta_ >= kPi));
+    const double lsl = lp + (l_one_ ? delta_ : csc_turn(lsl_zx(), lsl_zy(), ex_, ey_, delta_));
     const double rsr =
-        rp + right_turn_ +
-        (r_one_ ? 0.0 : kTwoPi * angle_exceeds(rsr_zx(), rsr_zy(), ex_, -ey_, right_turn_ >= kPi));
+        rp + (r_one_ ? right_turn_ : csc_turn(rsr_zx(), rsr_zy(), ex_, -ey_, right_turn_));
     DubinsWord word = rsr < lsl ? DubinsWord::RSR : DubinsWord::LSL;
     double best_len = std::min(lsl, rsr);
     Tpq best{};
@@ -408,6 +390,31 @@ class FastDubins {
   double lsl_zy() const { return ly_ * c0_ - lx_ * s0_; }
   double rsr_zx() const { return c0_ * rx_ + s0_ * ry_; }
   double rsr_zy() const { return s0_ * rx_ - c0_ * ry_; }
+  // t + q of LSL (or RSR), whose first arc is the angle of z, for the net
+  // turn `turn` in the direction w = (cos turn, sin turn): the turn, plus 2π
+  // when t passes it, which the half planes of z and w and a cross product
+  // decide. Where z lies within 1e-9 of the real axis or of w's direction,
+  // rounding could make that test and the arcs' 1e-12 snap disagree; there
+  // (a rare branch) the arcs are computed as the final path computes them.
+  [[gnu::noinline, gnu::cold]] static double csc_turn_by_arcs(double zx, double zy, double turn) {
+    const double t = snap_angle(fast_arg2pi(zx, zy));
+    return t + wrap_twice(turn - t);
+  }
+  static double csc_turn(double zx, double zy, double wx, double wy, double turn) {
+    const double cross = wx * zy - wy * zx;  // > 0: z is counter-clockwise of w
+    const double zn = std::fabs(zx) + std::fabs(zy);
+    // (w is a unit vector, so |cross| is |z| times the sine of the gap.)
+    if (std::min(std::fabs(zy), std::fabs(cross)) <= 1e-9 * zn) [[unlikely]] {
+      return csc_turn_by_arcs(zx, zy, turn);
+    }
+    // Clear of the axis, z's half plane is the sign of zy; w's is the
+    // turn's own, whatever the rounding of its sine.
+    const bool z_lower = zy < 0.0;
+    const bool w_lower = turn >= kPi;
+    return turn + kTwoPi * static_cast<double>((z_lower & !w_lower) |
+                                               ((z_lower == w_lower) & (cross > 0.0)));
+  }
+
   // The first arc of LSL and RSR (0 on one circle), the shift of LRL's and RLR's.
   double lsl_t() const { return l_one_ ? 0.0 : snap_angle(fast_arg2pi(lsl_zx(), lsl_zy())); }
   double rsr_t() const { return r_one_ ? 0.0 : snap_angle(fast_arg2pi(rsr_zx(), rsr_zy())); }

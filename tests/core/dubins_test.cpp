@@ -259,6 +259,45 @@ TEST_CASE("dubins: degenerate alignments agree with the baseline", "[dubins]") {
   CHECK(checked == 300 * 4 * 4 * 9);
 }
 
+TEST_CASE("dubins: first arcs within a hair of the net turn agree with the baseline", "[dubins]") {
+  // Goals reached by L(t) S(p) (or R(t) S(p)) whose heading is the flown one
+  // less ε: LSL's first arc then passes the net turn by ε, and the last arc
+  // is a full loop less ε — which the 1e-12 snap of arcs takes as none when
+  // ε is below it. The fast method decides this without an arctangent; it
+  // must agree with the arcs the baseline computes, for first arcs near 0,
+  // near π and anywhere.
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double eps_list[] = {1e-14, -1e-14, 3e-13, -3e-13, 3e-12, -3e-12, 1e-10, -1e-10};
+  int checked = 0;
+  for (int i = 0; i < 400; ++i) {
+    const double r = 0.1 * std::pow(1000.0, u(rng));
+    const Pose a{100.0 * (u(rng) - 0.5), 100.0 * (u(rng) - 0.5), kTwoPi * u(rng) - kPi};
+    const double arcs[] = {kTwoPi * u(rng), 1e-13, kPi, kPi - 1e-13, kPi + 1e-13, 0.0};
+    const double p = 10.0 * r * u(rng);
+    for (const double t : arcs) {
+      for (const bool left : {true, false}) {
+        const DubinsPath flown(a, r, left ? DubinsWord::LSL : DubinsWord::RSR, {t * r, p, 0.0});
+        const Pose end = flown.end();
+        for (const double eps : eps_list) {
+          const Pose b{end.x, end.y, end.heading + (left ? -eps : eps)};
+          const double scale = distance(a.point(), b.point()) + r;
+          const DubinsPath fast = dubins_shortest(a, b, r);
+          const DubinsPath all = dubins_shortest_all_words(a, b, r);
+          INFO("case " << i << " t " << t << " left " << left << " eps " << eps << " fast "
+                       << word_name(fast.word()) << " " << fast.length() / r << " all "
+                       << word_name(all.word()) << " " << all.length() / r);
+          REQUIRE(std::fabs(fast.length() - all.length()) <= 1e-9 * scale);
+          REQUIRE(dubins_distance(a, b, r) == fast.length());
+          REQUIRE(pose_gap(fast.end(), b) <= 1e-6 * std::max(1.0, scale));
+          ++checked;
+        }
+      }
+    }
+  }
+  CHECK(checked == 400 * 6 * 2 * 8);
+}
+
 TEST_CASE("dubins: agrees with the geometric oracle", "[dubins][oracle]") {
   std::mt19937_64 rng(11);
   for (int i = 0; i < 5000; ++i) {
