@@ -343,9 +343,10 @@ class FastDubins {
     const double lp = std::sqrt(ln2_);
     const double rp = std::sqrt(rn2_);
     // One circle (l_one_, r_one_) is a rare, predictable branch.
-    const double lsl = lp + (l_one_ ? delta_ : csc_turn(lsl_zx(), lsl_zy(), ex_, ey_, delta_));
+    const double lsl =
+        lp + (l_one_ ? delta_ : csc_turn(lsl_zx(), lsl_zy(), ex_, ey_, delta_, delta_));
     const double rsr =
-        rp + (r_one_ ? right_turn_ : csc_turn(rsr_zx(), rsr_zy(), ex_, -ey_, right_turn_));
+        rp + (r_one_ ? right_turn_ : csc_turn(rsr_zx(), rsr_zy(), ex_, -ey_, right_turn_, -delta_));
     DubinsWord word = rsr < lsl ? DubinsWord::RSR : DubinsWord::LSL;
     double best_len = std::min(lsl, rsr);
     Tpq best{};
@@ -395,17 +396,18 @@ class FastDubins {
   // when t passes it, which the half planes of z and w and a cross product
   // decide. Where z lies within 1e-9 of the real axis or of w's direction,
   // rounding could make that test and the arcs' 1e-12 snap disagree; there
-  // (a rare branch) the arcs are computed as the final path computes them.
-  [[gnu::noinline, gnu::cold]] static double csc_turn_by_arcs(double zx, double zy, double turn) {
+  // (a rare branch) the arcs are computed as the final path computes them,
+  // with q = q_base − t (q_base is δ for LSL, −δ for RSR).
+  [[gnu::noinline, gnu::cold]] static double csc_turn_by_arcs(double zx, double zy, double q_base) {
     const double t = snap_angle(fast_arg2pi(zx, zy));
-    return t + wrap_twice(turn - t);
+    return t + wrap_twice(q_base - t);
   }
-  static double csc_turn(double zx, double zy, double wx, double wy, double turn) {
+  static double csc_turn(double zx, double zy, double wx, double wy, double turn, double q_base) {
     const double cross = wx * zy - wy * zx;  // > 0: z is counter-clockwise of w
     const double zn = std::fabs(zx) + std::fabs(zy);
     // (w is a unit vector, so |cross| is |z| times the sine of the gap.)
     if (std::min(std::fabs(zy), std::fabs(cross)) <= 1e-9 * zn) [[unlikely]] {
-      return csc_turn_by_arcs(zx, zy, turn);
+      return csc_turn_by_arcs(zx, zy, q_base);
     }
     // Clear of the axis, z's half plane is the sign of zy; w's is the
     // turn's own, whatever the rounding of its sine.
