@@ -72,7 +72,7 @@ struct AngleFrame {
 AngleFrame angle_frame(const Pose& from, const Pose& to, double r) {
   const double dx = to.x - from.x;
   const double dy = to.y - from.y;
-  const double dist = std::hypot(dx, dy);
+  const double dist = std::sqrt(dx * dx + dy * dy);
   const double theta = dist > 0.0 ? mod2pi(std::atan2(dy, dx)) : 0.0;
   AngleFrame f{};
   f.d = dist / r;
