@@ -1,7 +1,10 @@
 // Shortest Dubins path: the six-word baseline against the fast method,
-// on the same pre-drawn pose pairs in the same run; the ratios are printed
-// at the end.
-//   build/bin/dubins_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
+// on the same pre-drawn pose pairs in the same run; the ratios of the
+// medians are printed at the end.
+//   build/bin/dubins_bench
+// runs 9 repetitions of each, interleaved at random (so a burst of load on
+// a shared machine falls on both methods alike), and reports aggregates.
+// Any --benchmark_* flag given replaces these defaults.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -100,6 +103,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::vector<char*> args(argv, argv + argc);
+  bool own_flags = false;
+  for (int i = 1; i < argc; ++i)
+    own_flags |= std::string(argv[i]).rfind("--benchmark_", 0) == 0;
+  static char reps[] = "--benchmark_repetitions=9";
+  static char interleave[] = "--benchmark_enable_random_interleaving=true";
+  static char aggregates[] = "--benchmark_report_aggregates_only=true";
+  if (!own_flags) args.insert(args.begin() + 1, {reps, interleave, aggregates});
+  argc = static_cast<int>(args.size());
+  args.push_back(nullptr);  // argv[argc], as main's own
+  argv = args.data();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   RatioReporter reporter;
