@@ -7,6 +7,32 @@
 
 namespace uavroute {
 
+namespace {
+
+// Follows the DP's back pointers from heading `best` at the last point, then
+// flies the chosen headings: the plan both planners return.
+void trace_and_fly(HeadingPlan& plan, const std::vector<std::vector<Angle>>& cand,
+                   const std::vector<std::vector<std::size_t>>& from, std::size_t best,
+                   const Pose& start, const std::vector<Point>& points, Point end, double radius) {
+  const std::size_t n = points.size();
+  plan.headings.assign(n, 0.0);
+  for (std::size_t i = n; i-- > 0;) {
+    plan.headings[i] = cand[i][best];
+    best = from[i][best];
+  }
+  Pose pose = start;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pose goal{points[i].x, points[i].y, plan.headings[i]};
+    plan.legs.push_back(dubins_shortest(pose, goal, radius));
+    plan.length += plan.legs.back().length();
+    pose = goal;
+  }
+  plan.legs.push_back(dubins_to_point(pose, end, radius));
+  plan.length += plan.legs.back().length();
+}
+
+}  // namespace
+
 HeadingPlan plan_headings(const Pose& start, const std::vector<Point>& points, Point end,
                           double radius, int k, const std::vector<std::vector<Angle>>& extra) {
   require_radius(radius, "turn_radius");
@@ -58,20 +84,7 @@ HeadingPlan plan_headings(const Pose& start, const std::vector<Point>& points, P
     const double c = cost[n - 1][h] + dubins_to_point(a, end, radius).length();
     if (c < best_cost) best_cost = c, best = h;
   }
-  plan.headings.assign(n, 0.0);
-  for (std::size_t i = n; i-- > 0;) {
-    plan.headings[i] = cand[i][best];
-    best = from[i][best];
-  }
-  Pose pose = start;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Pose goal{points[i].x, points[i].y, plan.headings[i]};
-    plan.legs.push_back(dubins_shortest(pose, goal, radius));
-    plan.length += plan.legs.back().length();
-    pose = goal;
-  }
-  plan.legs.push_back(dubins_to_point(pose, end, radius));
-  plan.length += plan.legs.back().length();
+  trace_and_fly(plan, cand, from, best, start, points, end, radius);
   return plan;
 }
 
@@ -133,20 +146,7 @@ HeadingPlan plan_headings_cached(const Pose& start, const std::vector<Point>& po
     const double v = c.cost[n - 1][h] + dubins_to_point(a, end, radius).length();
     if (v < best_cost) best_cost = v, best = h;
   }
-  plan.headings.assign(n, 0.0);
-  for (std::size_t i = n; i-- > 0;) {
-    plan.headings[i] = c.cand[i][best];
-    best = c.from[i][best];
-  }
-  Pose pose = start;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Pose goal{points[i].x, points[i].y, plan.headings[i]};
-    plan.legs.push_back(dubins_shortest(pose, goal, radius));
-    plan.length += plan.legs.back().length();
-    pose = goal;
-  }
-  plan.legs.push_back(dubins_to_point(pose, end, radius));
-  plan.length += plan.legs.back().length();
+  trace_and_fly(plan, c.cand, c.from, best, start, points, end, radius);
   return plan;
 }
 
