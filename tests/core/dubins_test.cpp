@@ -47,6 +47,21 @@ Case random_case(std::mt19937_64& rng) {
   return c;
 }
 
+// The fast method against the six-word baseline on one pair: the same
+// length to 1e-9, dubins_distance equal to the path's length, and the path
+// ending at the goal. Returns the fast path.
+DubinsPath check_against_baseline(const Pose& a, const Pose& b, double r) {
+  const double scale = distance(a.point(), b.point()) + r;
+  const DubinsPath fast = dubins_shortest(a, b, r);
+  const DubinsPath all = dubins_shortest_all_words(a, b, r);
+  INFO("fast " << word_name(fast.word()) << " " << fast.length() / r << " r, six words "
+               << word_name(all.word()) << " " << all.length() / r << " r");
+  REQUIRE(std::fabs(fast.length() - all.length()) <= 1e-9 * scale);
+  REQUIRE(dubins_distance(a, b, r) == fast.length());
+  REQUIRE(pose_gap(fast.end(), b) <= 1e-6 * std::max(1.0, scale));
+  return fast;
+}
+
 }  // namespace
 
 TEST_CASE("dubins: every named error", "[dubins][errors]") {
@@ -196,13 +211,8 @@ TEST_CASE("dubins: close pairs, where CCC words win, against the baseline", "[du
     const double dir = kTwoPi * u(rng);
     const Pose a{100.0 * (u(rng) - 0.5), 100.0 * (u(rng) - 0.5), kTwoPi * u(rng) - kPi};
     const Pose b{a.x + dist * std::cos(dir), a.y + dist * std::sin(dir), kTwoPi * u(rng) - kPi};
-    const double scale = dist + r;
-    const DubinsPath fast = dubins_shortest(a, b, r);
-    const DubinsPath all = dubins_shortest_all_words(a, b, r);
-    INFO("case " << i << " fast " << word_name(fast.word()) << " all " << word_name(all.word()));
-    REQUIRE(std::fabs(fast.length() - all.length()) <= 1e-9 * scale);
-    REQUIRE(pose_gap(fast.end(), b) <= 1e-6 * std::max(1.0, scale));
-    const DubinsWord w = fast.word();
+    INFO("case " << i);
+    const DubinsWord w = check_against_baseline(a, b, r).word();
     ccc_wins += (w == DubinsWord::RLR || w == DubinsWord::LRL);
     mixed_wins += (w == DubinsWord::LSR || w == DubinsWord::RSL);
   }
@@ -242,15 +252,9 @@ TEST_CASE("dubins: degenerate alignments agree with the baseline", "[dubins]") {
       for (const double base : {0.0, kPi / 2, kPi, 3 * kPi / 2}) {
         for (const double eps : tiny) {
           const Pose b{g.x, g.y, a.heading + base + eps};
-          const double scale = distance(a.point(), b.point()) + r;
-          const DubinsPath fast = dubins_shortest(a, b, r);
-          const DubinsPath all = dubins_shortest_all_words(a, b, r);
-          INFO("case " << i << " goal " << (&g - goals.data()) << " base " << base << " eps " << eps
-                       << " fast " << word_name(fast.word()) << " " << fast.length() << " all "
-                       << word_name(all.word()) << " " << all.length());
-          REQUIRE(std::fabs(fast.length() - all.length()) <= 1e-9 * scale);
-          REQUIRE(dubins_distance(a, b, r) == fast.length());
-          REQUIRE(pose_gap(fast.end(), b) <= 1e-6 * std::max(1.0, scale));
+          INFO("case " << i << " goal " << (&g - goals.data()) << " base " << base << " eps "
+                       << eps);
+          check_against_baseline(a, b, r);
           ++checked;
         }
       }
@@ -281,15 +285,8 @@ TEST_CASE("dubins: first arcs within a hair of the net turn agree with the basel
         const Pose end = flown.end();
         for (const double eps : eps_list) {
           const Pose b{end.x, end.y, end.heading + (left ? -eps : eps)};
-          const double scale = distance(a.point(), b.point()) + r;
-          const DubinsPath fast = dubins_shortest(a, b, r);
-          const DubinsPath all = dubins_shortest_all_words(a, b, r);
-          INFO("case " << i << " t " << t << " left " << left << " eps " << eps << " fast "
-                       << word_name(fast.word()) << " " << fast.length() / r << " all "
-                       << word_name(all.word()) << " " << all.length() / r);
-          REQUIRE(std::fabs(fast.length() - all.length()) <= 1e-9 * scale);
-          REQUIRE(dubins_distance(a, b, r) == fast.length());
-          REQUIRE(pose_gap(fast.end(), b) <= 1e-6 * std::max(1.0, scale));
+          INFO("case " << i << " t " << t << " left " << left << " eps " << eps);
+          check_against_baseline(a, b, r);
           ++checked;
         }
       }
