@@ -12,6 +12,13 @@ endif()
 option(UAVROUTE_WERROR "Treat compiler warnings as errors" OFF)
 option(UAVROUTE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(UAVROUTE_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(UAVROUTE_FUZZ "Build the libFuzzer harnesses (clang; instruments every target)" OFF)
+if(UAVROUTE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "UAVROUTE_FUZZ needs clang (libFuzzer)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

@@ -284,7 +284,11 @@ void IncrementalForest::remove(VertexId v) {
   };
   // Candidate edges between pieces: Delaunay neighbours of labelled vertices.
   std::vector<Edge> cand;
-  for (const auto& [x, lx] : labelled) {
+  for (const auto& item : labelled) {
+    // Named copies: lambdas cannot capture structured bindings before C++20
+    // compilers caught up (clang 14).
+    const VertexId x = item.first;
+    const std::size_t lx = item.second;
     if (x == kRoot) continue;
     geo_->for_each_candidate(x, [&](VertexId y) {
       if (!slots_[y].alive || label_of(y) == lx) return;

@@ -118,7 +118,8 @@ json Service::improve(const json& p, const std::shared_ptr<Subscriber>&) {
   if (!reserve_for_improvement(*e)) {
     throw ProtocolError(kStorageFailure, "", "the store could not reserve a version");
   }
-  const ChangeResult change = e->mission.improve(q.budget_ms, q.headings);
+  const ChangeResult change =
+      e->mission.improve(std::min(q.budget_ms, options_.max_improve_ms), q.headings);
   if (!change.changed_uavs.empty()) notify(*e, name, change);
   return change_to_json(change);
 }

@@ -98,3 +98,7 @@ add_test(NAME cli.python_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/py
 add_test(NAME python.client COMMAND ${UAVROUTE_PYTHON}
   ${CMAKE_CURRENT_SOURCE_DIR}/server/python_client_test.py $<TARGET_FILE:uavrouted>
   ${PROJECT_SOURCE_DIR}/clients/python $<TARGET_FILE:make_test_certificate>)
+
+if(UAVROUTE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <set>
 
 #include <SQLiteCpp/SQLiteCpp.h>
 
@@ -171,4 +172,40 @@ TEST_CASE("e2e: the port answers while a large mission restores", "[e2e][hardeni
   CHECK((list["missions"][0]["state"] == "restoring" || list["missions"][0]["state"] == "live"));
   CHECK(call_when_restored(c, "mission.verify", {{"mission", "big"}})["ok"] == true);
   fs::remove_all(dir);
+}
+
+TEST_CASE("e2e: a backup taken while serving restores every acknowledged change",
+          "[e2e][hardening]") {
+  const std::string dir = temp_dir("backup-live");
+  const std::string restored = temp_dir("backup-restored");
+  fs::create_directories(restored);
+  json expected;
+  {
+    UavroutedProcess server(dir);
+    Client c(server.address());
+    c.call("mission.create", create_params("m", 0));
+    for (int i = 0; i < 50; ++i) {
+      c.call("destinations.add",
+             {{"mission", "m"}, {"destinations", {{{"id", "b" + std::to_string(i)}, {"x", i * 20}, {"y", 300 - i}}}}});
+    }
+    expected = c.call("routes.get", {{"mission", "m"}});
+    // SQLite's online backup, as `sqlite3 FILE ".backup COPY"` does it.
+    SQLite::Database live((fs::path(dir) / "uavroute.sqlite").string(), SQLite::OPEN_READONLY);
+    live.backup((fs::path(restored) / "uavroute.sqlite").string().c_str(), SQLite::Database::Save);
+    c.call("destinations.add", {{"mission", "m"}, {"destinations", {{{"id", "after"}, {"x", 1}, {"y", 1}}}}});
+  }
+  UavroutedProcess server(restored);
+  Client c(server.address());
+  const json got = call_when_restored(c, "routes.get", {{"mission", "m"}});
+  CHECK(got["version"] == expected["version"]);
+  std::set<std::string> want, have;
+  for (const auto& r : expected["routes"])
+    for (const auto& d : r["sequence"])
+      want.insert(d.get<std::string>());
+  for (const auto& r : got["routes"])
+    for (const auto& d : r["sequence"])
+      have.insert(d.get<std::string>());
+  CHECK(have == want);
+  fs::remove_all(dir);
+  fs::remove_all(restored);
 }

@@ -1,0 +1,14 @@
+# libFuzzer harnesses (clang only; built when UAVROUTE_FUZZ is on, in the
+# sanitizer build of scripts/test). Seeds: every request example of
+# docs/protocol.md, one file each, and the shipped problems and instances.
+set(UAVROUTE_FUZZ_FLAGS -fsanitize=fuzzer)
+add_executable(request_fuzzer request_fuzzer.cpp)
+target_link_libraries(request_fuzzer PRIVATE uavroute_server uavroute_warnings)
+add_executable(record_fuzzer record_fuzzer.cpp)
+target_link_libraries(record_fuzzer PRIVATE uavroute_server uavroute_warnings)
+add_executable(problem_fuzzer problem_fuzzer.cpp ${PROJECT_SOURCE_DIR}/clients/cli/problem_json.cpp)
+target_link_libraries(problem_fuzzer PRIVATE uavroute_protocol uavroute_core uavroute_warnings)
+foreach(t request_fuzzer record_fuzzer problem_fuzzer)
+  target_compile_options(${t} PRIVATE ${UAVROUTE_FUZZ_FLAGS})
+  target_link_options(${t} PRIVATE ${UAVROUTE_FUZZ_FLAGS})
+endforeach()

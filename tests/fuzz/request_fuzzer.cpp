@@ -1,0 +1,81 @@
+// libFuzzer harness over the whole request path: the input is a session of
+// lines, each line → parse → decode → validate → append to an in-memory
+// store → apply → answer. Whatever the bytes, every answer must be one line
+// of valid JSON, and every mission must verify against a from-scratch
+// rebuild afterwards; a restart from the store must rebuild them all.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "server/protocol/line.hpp"
+#include "server/request_handler.hpp"
+#include "server/service.hpp"
+#include "server/store/sqlite_store.hpp"
+
+using namespace uavroute;
+using namespace uavroute::server;
+
+namespace {
+
+struct Sink : Subscriber {
+  std::size_t lines = 0;
+  void deliver(std::string line) override {
+    (void)protocol::parse_line(line);  // notifications are valid JSON too
+    ++lines;
+  }
+};
+
+[[noreturn]] void fail(const char* what, const std::string& detail) {
+  std::fprintf(stderr, "request fuzzer: %s: %s\n", what, detail.substr(0, 500).c_str());
+  std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  auto store = SqliteStore::in_memory();
+  Service::Options options;
+  options.improve = false;  // time-budgeted work would make runs irreproducible
+  options.snapshot_every = 8;
+  options.max_improve_ms = 0.5;
+  Service service(store.get(), options);
+  auto sink = std::make_shared<Sink>();
+  const std::string_view input(reinterpret_cast<const char*>(data), size);
+  std::size_t start = 0;
+  for (int lines = 0; start <= input.size() && lines < 64; ++lines) {
+    std::size_t end = input.find('\n', start);
+    if (end == std::string_view::npos) end = input.size();
+    const std::string out = handle_line(service, input.substr(start, end - start), sink);
+    if (!out.empty()) {
+      if (out.find('\n') != std::string::npos) fail("an answer spans lines", out);
+      try {
+        (void)protocol::parse_line(out);
+      } catch (const std::exception& e) {
+        fail("an answer is not JSON", out);
+      }
+    }
+    start = end + 1;
+  }
+  // Every mission the session left behind is consistent, and the store
+  // rebuilds each of them.
+  const std::string list =
+      handle_line(service, R"({"jsonrpc":"2.0","id":0,"method":"mission.list"})", nullptr);
+  const auto missions = protocol::parse_line(list)["result"]["missions"];
+  for (const auto& m : missions) {
+    const std::string name = m["mission"].get<std::string>();
+    const nlohmann::json req = {{"jsonrpc", "2.0"},
+                                {"id", 1},
+                                {"method", "mission.verify"},
+                                {"params", {{"mission", name}}}};
+    const auto v = protocol::parse_line(handle_line(service, protocol::dump(req), nullptr));
+    if (!v.contains("result") || v["result"]["ok"] != true) fail("verify failed", v.dump());
+  }
+  Service restarted(store.get(), options);
+  restarted.open_store();
+  for (const RestoreReport& r : restarted.restore_all()) {
+    if (!r.ok) fail("restore failed", r.mission + ": " + r.problem);
+  }
+  return 0;
+}
