@@ -8,6 +8,8 @@
 #include "core/error.hpp"
 #include "server/protocol/errors.hpp"
 #include "server/protocol/line.hpp"
+#include "server/protocol/methods.hpp"
+#include "server/service_metrics.hpp"
 #include "server/store/store.hpp"
 
 namespace uavroute::server {
@@ -41,11 +43,17 @@ std::variant<json, ProtocolError> run(Service& service, const std::string& metho
 }
 
 // One request object → its response (null json for a notification).
+void count_error(Service& service, int code) {
+  service.stats().errors++;
+  ServiceMetrics::get().errors.with(std::to_string(code)).inc();
+}
+
 json handle_one(Service& service, const json& req, const std::shared_ptr<Subscriber>& caller) {
   const auto t0 = std::chrono::steady_clock::now();
   service.stats().requests++;
+  ServiceMetrics::get().requests.inc();
   auto invalid = [&](const json& id, const std::string& field, const std::string& reason) {
-    service.stats().errors++;
+    count_error(service, kInvalidRequest);
     return error_response(id, ProtocolError(kInvalidRequest, field, reason));
   };
   // JSON-RPC: an invalid request is answered with its id, or null when the
@@ -68,11 +76,18 @@ json handle_one(Service& service, const json& req, const std::shared_ptr<Subscri
     }
   }
   const json params = req.contains("params") ? req.at("params") : json(nullptr);
-  auto out = run(service, req.at("method").get<std::string>(), params, caller);
-  service.record_latency(
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  const std::string method = req.at("method").get<std::string>();
+  auto out = run(service, method, params, caller);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  service.record_latency(ms);
+  // Label values stay few: the method table's names, or "unknown".
+  const MethodInfo* info = find_method(method);
+  ServiceMetrics::get()
+      .latency.with(info ? info->name : std::string_view("unknown"))
+      .observe(ms / 1000.0);
   if (auto* e = std::get_if<ProtocolError>(&out)) {
-    service.stats().errors++;
+    count_error(service, e->code());
     if (!has_id) return nullptr;  // a notification: no answer, even to an error
     return error_response(id, *e);
   }
@@ -89,7 +104,8 @@ std::string handle_line(Service& service, std::string_view line,
     req = parse_line(line);
   } catch (const ProtocolError& e) {
     service.stats().requests++;
-    service.stats().errors++;
+    ServiceMetrics::get().requests.inc();
+    count_error(service, e.code());
     return dump(error_response(nullptr, e));
   }
   if (req.is_array()) {

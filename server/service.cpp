@@ -11,13 +11,20 @@
 #include "server/protocol/line.hpp"
 #include "server/protocol/read.hpp"
 #include "server/protocol/values_json.hpp"
+#include "server/service_metrics.hpp"
 
 namespace uavroute::server {
 
 using namespace protocol;
 
 Service::Service(Store* store) : Service(store, Options{}) {}
-Service::Service(Store* store, Options options) : store_(store), options_(options) {}
+Service::Service(Store* store, Options options) : store_(store), options_(options) {
+  auto& r = metrics::default_registry();
+  r.gauge_callback("uavroute_missions", "Missions held (any state).",
+                   [c = counts_] { return static_cast<double>(c->missions.load()); });
+  r.gauge_callback("uavroute_destinations", "Live destinations over all missions.",
+                   [c = counts_] { return static_cast<double>(c->destinations.load()); });
+}
 
 Mission::Options Service::mission_options() const {
   Mission::Options o;

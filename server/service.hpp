@@ -134,8 +134,17 @@ class Service {
   void notify(Entry& e, const std::string& name, const ChangeResult& change);
   RestoreReport restore_one(const std::string& name, const EntryPtr& e);
 
+  // Counts behind the missions and destinations gauges; shared with the
+  // gauges' callbacks, which may outlive a service in tests.
+  struct Counts {
+    std::atomic<std::int64_t> missions{0};
+    std::atomic<std::int64_t> destinations{0};
+  };
+  void count_destinations(std::int64_t delta) { counts_->destinations += delta; }
+
   Store* store_;
   Options options_;
+  std::shared_ptr<Counts> counts_ = std::make_shared<Counts>();
   std::mutex registry_lock_;
   std::map<std::string, EntryPtr, std::less<>> missions_;
   ServiceStats stats_;

@@ -8,12 +8,17 @@
 #include "server/protocol/read.hpp"
 #include "server/protocol/values_json.hpp"
 #include "server/service.hpp"
+#include "server/service_metrics.hpp"
 
 namespace uavroute::server {
 
 using namespace protocol;
 
 namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 // Changes that change nothing keep the version and are not logged.
 bool is_noop(const Command& c) {
@@ -55,9 +60,15 @@ json Service::create(const json& p, const std::shared_ptr<Subscriber>&) {
   if (missions_.count(name)) {
     throw ProtocolError(kMissionExists, "mission", "'" + name + "' already exists");
   }
-  if (store_) entry->key = store_->create(name, std::get<CreateMission>(cmd), r.version);
+  if (store_) {
+    const auto t0 = std::chrono::steady_clock::now();
+    entry->key = store_->create(name, std::get<CreateMission>(cmd), r.version);
+    ServiceMetrics::get().store_commit.observe(seconds_since(t0));
+  }
   entry->reserved_version = r.version;
   missions_.emplace(name, entry);
+  counts_->missions++;
+  count_destinations(static_cast<std::int64_t>(entry->mission.destination_count()));
   return {{"mission", name}, {"version", r.version}};
 }
 
@@ -72,7 +83,12 @@ json Service::change(const json& p, const std::shared_ptr<Subscriber>&, std::str
   if (is_noop(cmd)) return change_to_json({m.version(), {}});
   const std::uint64_t version = m.version() + 1;
   // Logged first: a failed append changes nothing.
-  if (store_) store_->append(e->key, version, cmd);
+  if (store_) {
+    const auto t0 = std::chrono::steady_clock::now();
+    store_->append(e->key, version, cmd);
+    ServiceMetrics::get().store_commit.observe(seconds_since(t0));
+  }
+  const auto destinations_before = static_cast<std::int64_t>(m.destination_count());
   ChangeResult r;
   try {
     r = apply(cmd, m);
@@ -89,6 +105,8 @@ json Service::change(const json& p, const std::shared_ptr<Subscriber>&, std::str
     spdlog::critical("mission '{}': change applied as version {}, logged as {}", name, r.version,
                      version);
   }
+  ServiceMetrics::get().changes.inc();
+  count_destinations(static_cast<std::int64_t>(m.destination_count()) - destinations_before);
   e->reserved_version = std::max(e->reserved_version, r.version);
   e->last_change = std::chrono::steady_clock::now();
   maybe_compact(*e, name);
@@ -105,6 +123,10 @@ json Service::remove_mission(const json& p, const std::shared_ptr<Subscriber>&) 
     throw ProtocolError(kUnknownMission, "mission", "no mission '" + name + "'");
   }
   if (store_) store_->remove(e->key);
+  if (e->state == State::live) {
+    count_destinations(-static_cast<std::int64_t>(e->mission.destination_count()));
+  }
+  counts_->missions--;
   e->state = State::deleted;
   // Requests already holding this entry now find it deleted; a mission
   // created again under the name is a new entry with a new store key.
@@ -138,7 +160,9 @@ bool Service::reserve_for_improvement(Entry& e) {
 void Service::maybe_compact(Entry& e, const std::string& name) {
   if (!store_ || store_->records_since_snapshot(e.key) < options_.snapshot_every) return;
   try {
+    const auto t0 = std::chrono::steady_clock::now();
     store_->compact(e.key, e.mission.snapshot());
+    ServiceMetrics::get().store_snapshot.observe(seconds_since(t0));
   } catch (const StoreFailure& f) {
     // The log still holds everything; the next change tries again.
     spdlog::warn("mission '{}': snapshot not written: {}", name, f.what());

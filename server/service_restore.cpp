@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server/service.hpp"
+#include "server/service_metrics.hpp"
 
 namespace uavroute::server {
 
@@ -14,6 +15,7 @@ void Service::open_store() {
     e->state = State::restoring;
     e->key = m.key;
     missions_[m.name] = std::move(e);
+    counts_->missions++;
   }
 }
 
@@ -68,6 +70,7 @@ RestoreReport Service::restore_one(const std::string& name, const EntryPtr& e) {
     if (e->state == State::restoring) {
       e->state = State::unavailable;
       e->problem = report.problem;
+      ServiceMetrics::get().restore_failures.inc();
     }
     report.ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -78,7 +81,10 @@ RestoreReport Service::restore_one(const std::string& name, const EntryPtr& e) {
     e->mission = std::move(m);
     e->reserved_version = std::max(reserved, e->mission.version());
     e->state = State::live;
+    count_destinations(static_cast<std::int64_t>(e->mission.destination_count()));
   }
+  ServiceMetrics::get().restore.observe(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   report.ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return report;

@@ -11,6 +11,7 @@
 #include "core/routing.hpp"
 #include "server/protocol/errors.hpp"
 #include "server/protocol/line.hpp"
+#include "server/protocol/values_json.hpp"
 
 using namespace uavroute;
 

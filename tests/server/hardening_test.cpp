@@ -8,6 +8,7 @@
 #include "server/protocol/errors.hpp"
 #include "server/protocol/line.hpp"
 #include "server/request_handler.hpp"
+#include "server/metrics.hpp"
 #include "server/service.hpp"
 
 using namespace uavroute;
@@ -198,4 +199,28 @@ TEST_CASE("hardening: server.stats is cheap and bounded however often it is aske
   CHECK(st["latency_ms"]["p50"].get<double>() == Approx(0.5).epsilon(0.2));
   CHECK(st["latency_ms"]["p99"].get<double>() == Approx(0.99).epsilon(0.2));
   CHECK(st["latency_ms"]["max"].get<double>() == Approx(0.999));
+}
+
+TEST_CASE("metrics: requests, errors by code and latency by method are counted",
+          "[server][metrics]") {
+  auto value_of = [](const std::string& text, const std::string& series) {
+    const auto at = text.find("\n" + series + " ");
+    if (at == std::string::npos) return -1.0;
+    return std::stod(text.substr(at + series.size() + 2));
+  };
+  auto& registry = metrics::default_registry();
+  Service s(nullptr);
+  const std::string before = registry.render();
+  with_mission(s);
+  call(s, "destinations.add", {{"mission", "m"}, {"destinations", {{{"id", "q"}, {"x", "1"}, {"y", 2}}}}});
+  send(s, "not json");
+  const std::string after = registry.render();
+  const std::string bad = "uavroute_request_errors_total{code=\"-32602\"}";
+  const std::string parse = "uavroute_request_errors_total{code=\"-32700\"}";
+  CHECK(value_of(after, bad) == std::max(0.0, value_of(before, bad)) + 1);
+  CHECK(value_of(after, parse) == std::max(0.0, value_of(before, parse)) + 1);
+  CHECK(value_of(after, "uavroute_requests_total") ==
+        std::max(0.0, value_of(before, "uavroute_requests_total")) + 3);
+  CHECK(after.find("uavroute_request_seconds_count{method=\"mission.create\"}") != std::string::npos);
+  CHECK(value_of(after, "uavroute_destinations") >= 1);
 }
