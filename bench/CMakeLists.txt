@@ -8,9 +8,10 @@ add_executable(uavroute-bench
   incremental_bench.cpp
   server_bench.cpp
   quality_bench.cpp
+  restart_bench.cpp
 )
 target_link_libraries(uavroute-bench PRIVATE uavroute_cli_support uavroute_core
-  uavroute_incremental uavroute_warnings)
+  uavroute_incremental uavroute_server uavroute_warnings)
 
 # The constrained forest of algorithm CF at mission scale (docs/benchmarks.md).
 add_executable(cf_bench cf_bench.cpp)

@@ -36,5 +36,6 @@ inline long peak_rss_kib() {
 void add_incremental_bench(CLI::App& app, cli::Context& ctx);
 void add_server_bench(CLI::App& app, cli::Context& ctx);
 void add_quality_bench(CLI::App& app, cli::Context& ctx);
+void add_restart_bench(CLI::App& app, cli::Context& ctx);
 
 }  // namespace uavroute::bench

@@ -75,3 +75,17 @@ uavroute_build() {
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DUAVROUTE_WERROR="$werror" "${launcher[@]}"
   cmake --build build -j"$(nproc)"
 }
+
+# The sanitizer build: clang with AddressSanitizer and UndefinedBehaviorSanitizer
+# (any report fails the run) into build-asan/, with the libFuzzer harnesses.
+uavroute_build_sanitized() {
+  local launcher=()
+  if command -v ccache >/dev/null 2>&1; then
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    export CCACHE_BASEDIR="$PWD"
+  fi
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+    -DUAVROUTE_FUZZ=ON -DUAVROUTE_BUILD_BENCHMARKS=OFF -DUAVROUTE_WERROR=ON "${launcher[@]}"
+  cmake --build build-asan -j"$(nproc)"
+}

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -32,15 +33,30 @@ struct Sink : Subscriber {
   std::abort();
 }
 
+// One store and one service for the whole run (opening a store costs more
+// than most inputs): every input starts with no mission and leaves none.
+struct World {
+  std::unique_ptr<SqliteStore> store = SqliteStore::in_memory();
+  Service::Options options = [] {
+    Service::Options o;
+    o.improve = false;  // time-budgeted work would make runs irreproducible
+    o.snapshot_every = 8;
+    o.max_improve_ms = 0.5;
+    return o;
+  }();
+  Service service{store.get(), options};
+};
+
+nlohmann::json call(Service& s, const char* method, const nlohmann::json& params) {
+  const nlohmann::json req = {{"jsonrpc", "2.0"}, {"id", 1}, {"method", method}, {"params", params}};
+  return protocol::parse_line(handle_line(s, protocol::dump(req), nullptr));
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  auto store = SqliteStore::in_memory();
-  Service::Options options;
-  options.improve = false;  // time-budgeted work would make runs irreproducible
-  options.snapshot_every = 8;
-  options.max_improve_ms = 0.5;
-  Service service(store.get(), options);
+  static World world;
+  Service& service = world.service;
   auto sink = std::make_shared<Sink>();
   const std::string_view input(reinterpret_cast<const char*>(data), size);
   std::size_t start = 0;
@@ -58,24 +74,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     start = end + 1;
   }
-  // Every mission the session left behind is consistent, and the store
-  // rebuilds each of them.
-  const std::string list =
-      handle_line(service, R"({"jsonrpc":"2.0","id":0,"method":"mission.list"})", nullptr);
-  const auto missions = protocol::parse_line(list)["result"]["missions"];
+  // Every mission the session left behind is consistent; one input in
+  // eight also restarts from the store, which must rebuild them all.
+  const auto missions = call(service, "mission.list", nlohmann::json::object())["result"]["missions"];
   for (const auto& m : missions) {
-    const std::string name = m["mission"].get<std::string>();
-    const nlohmann::json req = {{"jsonrpc", "2.0"},
-                                {"id", 1},
-                                {"method", "mission.verify"},
-                                {"params", {{"mission", name}}}};
-    const auto v = protocol::parse_line(handle_line(service, protocol::dump(req), nullptr));
+    const auto v = call(service, "mission.verify", {{"mission", m["mission"]}});
     if (!v.contains("result") || v["result"]["ok"] != true) fail("verify failed", v.dump());
   }
-  Service restarted(store.get(), options);
-  restarted.open_store();
-  for (const RestoreReport& r : restarted.restore_all()) {
-    if (!r.ok) fail("restore failed", r.mission + ": " + r.problem);
+  if (!missions.empty() && size % 8 == 0) {
+    Service restarted(world.store.get(), world.options);
+    restarted.open_store();
+    for (const RestoreReport& r : restarted.restore_all()) {
+      if (!r.ok) fail("restore failed", r.mission + ": " + r.problem);
+    }
+  }
+  for (const auto& m : missions) {
+    const auto d = call(service, "mission.delete", {{"mission", m["mission"]}});
+    if (!d.contains("result")) fail("delete failed", d.dump());
   }
   return 0;
 }
