@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "clients/cli/problem_json.hpp"
+#include "clients/cli/tsplib.hpp"
 #include "core/error.hpp"
 #include "core/routing.hpp"
 #include "server/protocol/errors.hpp"
