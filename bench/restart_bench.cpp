@@ -49,7 +49,8 @@ double ms_since(Clock::time_point t0) {
 }
 
 // Applies a command through the service's path (validate, log, apply).
-void change(Service& s, const std::string& mission, std::string_view method, const nlohmann::json& p) {
+void change(Service& s, const std::string& mission, std::string_view method,
+            const nlohmann::json& p) {
   nlohmann::json params = p;
   params["mission"] = mission;
   s.call(method, params, nullptr);
@@ -63,7 +64,8 @@ void one_big_mission(const std::string& dir, std::uint64_t snapshot_every, int c
   Service s(&store, o);
   nlohmann::json uavs = nlohmann::json::array();
   for (int u = 0; u < 20; ++u)
-    uavs.push_back({{"id", "u" + std::to_string(u)}, {"x", 500.0 * u}, {"y", 0}, {"turn_radius", 50}});
+    uavs.push_back(
+        {{"id", "u" + std::to_string(u)}, {"x", 500.0 * u}, {"y", 0}, {"turn_radius", 50}});
   s.call("mission.create", {{"mission", "big"}, {"uavs", uavs}}, nullptr);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> coord(0, 10000);
@@ -84,7 +86,11 @@ void one_big_mission(const std::string& dir, std::uint64_t snapshot_every, int c
       live.pop_back();
     } else {
       change(s, "big", "uavs.update",
-             {{"uav", {{"id", "u" + std::to_string(i % 20)}, {"x", coord(rng)}, {"y", coord(rng)}, {"heading", 1.0}}}});
+             {{"uav",
+               {{"id", "u" + std::to_string(i % 20)},
+                {"x", coord(rng)},
+                {"y", coord(rng)},
+                {"heading", 1.0}}}});
     }
   }
 }
@@ -103,8 +109,9 @@ void many_missions(const std::string& dir, std::uint64_t snapshot_every, int mis
       dests.push_back({{"id", "d" + std::to_string(d)}, {"x", coord(rng)}, {"y", coord(rng)}});
     s.call("mission.create",
            {{"mission", "m" + std::to_string(m)},
-            {"uavs", {{{"id", "a"}, {"x", 0}, {"y", 0}, {"turn_radius", 30}},
-                      {{"id", "b"}, {"x", 2000}, {"y", 0}, {"turn_radius", 30}}}},
+            {"uavs",
+             {{{"id", "a"}, {"x", 0}, {"y", 0}, {"turn_radius", 30}},
+              {{"id", "b"}, {"x", 2000}, {"y", 0}, {"turn_radius", 30}}}},
             {"destinations", dests}},
            nullptr);
   }
@@ -143,10 +150,11 @@ void report(const char* what, const std::string& dir, int repeat) {
   std::uintmax_t bytes = 0;
   for (const auto& f : fs::directory_iterator(dir))
     bytes += f.is_regular_file() ? f.file_size() : 0;
-  std::printf("%-34s listening after %8.1f ms (%.1f–%.1f), restored after %9.1f ms (%.1f–%.1f), "
-              "store %.1f MB\n",
-              what, open[open.size() / 2], open.front(), open.back(), total[total.size() / 2],
-              total.front(), total.back(), static_cast<double>(bytes) / 1e6);
+  std::printf(
+      "%-34s listening after %8.1f ms (%.1f–%.1f), restored after %9.1f ms (%.1f–%.1f), "
+      "store %.1f MB\n",
+      what, open[open.size() / 2], open.front(), open.back(), total[total.size() / 2],
+      total.front(), total.back(), static_cast<double>(bytes) / 1e6);
 }
 
 int run(const Options& o) {

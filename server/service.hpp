@@ -68,7 +68,7 @@ class Service {
     std::uint64_t snapshot_every = 1000;  // records between snapshots of a mission
     std::uint64_t version_block = 1024;   // versions reserved at a time for improvements
     std::size_t max_missions = 100'000;
-    double max_improve_ms = 1000.0;          // the most mission.improve may spend
+    double max_improve_ms = 1000.0;  // the most mission.improve may spend
   };
 
   /// `store` may be null (nothing is persisted: tests).

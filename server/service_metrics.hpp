@@ -10,13 +10,13 @@ namespace uavroute::server {
 
 struct ServiceMetrics {
   metrics::Counter& requests;
-  metrics::CounterFamily& errors;        // by JSON-RPC code
-  metrics::HistogramFamily& latency;     // seconds, by method
-  metrics::Histogram& store_commit;      // seconds per append (create, change)
-  metrics::Histogram& store_snapshot;    // seconds per snapshot written
-  metrics::Histogram& restore;           // seconds per mission restored
-  metrics::Counter& restore_failures;    // missions left unavailable
-  metrics::Counter& changes;             // changes applied
+  metrics::CounterFamily& errors;      // by JSON-RPC code
+  metrics::HistogramFamily& latency;   // seconds, by method
+  metrics::Histogram& store_commit;    // seconds per append (create, change)
+  metrics::Histogram& store_snapshot;  // seconds per snapshot written
+  metrics::Histogram& restore;         // seconds per mission restored
+  metrics::Counter& restore_failures;  // missions left unavailable
+  metrics::Counter& changes;           // changes applied
 
   static ServiceMetrics& get() {
     auto& r = metrics::default_registry();

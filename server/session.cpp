@@ -225,7 +225,9 @@ void Session::deliver(std::string line) {
     return;
   }
   asio::post(strand_, [self = shared_from_this(), line = std::move(line), n]() mutable {
-    if (self->closed_) {
+    // Closed, or closing after its last line (server.shutdown, a timeout):
+    // nothing more goes out.
+    if (self->closed_ || self->close_after_write_) {
       self->ctx_.budget.release(n);
       self->backlog_ -= n;
       return;

@@ -48,7 +48,8 @@ struct World {
 };
 
 nlohmann::json call(Service& s, const char* method, const nlohmann::json& params) {
-  const nlohmann::json req = {{"jsonrpc", "2.0"}, {"id", 1}, {"method", method}, {"params", params}};
+  const nlohmann::json req = {
+      {"jsonrpc", "2.0"}, {"id", 1}, {"method", method}, {"params", params}};
   return protocol::parse_line(handle_line(s, protocol::dump(req), nullptr));
 }
 
@@ -76,7 +77,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // Every mission the session left behind is consistent; one input in
   // eight also restarts from the store, which must rebuild them all.
-  const auto missions = call(service, "mission.list", nlohmann::json::object())["result"]["missions"];
+  const auto missions =
+      call(service, "mission.list", nlohmann::json::object())["result"]["missions"];
   for (const auto& m : missions) {
     const auto v = call(service, "mission.verify", {{"mission", m["mission"]}});
     if (!v.contains("result") || v["result"]["ok"] != true) fail("verify failed", v.dump());

@@ -185,14 +185,17 @@ TEST_CASE("e2e: a backup taken while serving restores every acknowledged change"
     Client c(server.address());
     c.call("mission.create", create_params("m", 0));
     for (int i = 0; i < 50; ++i) {
-      c.call("destinations.add",
-             {{"mission", "m"}, {"destinations", {{{"id", "b" + std::to_string(i)}, {"x", i * 20}, {"y", 300 - i}}}}});
+      c.call(
+          "destinations.add",
+          {{"mission", "m"},
+           {"destinations", {{{"id", "b" + std::to_string(i)}, {"x", i * 20}, {"y", 300 - i}}}}});
     }
     expected = c.call("routes.get", {{"mission", "m"}});
     // SQLite's online backup, as `sqlite3 FILE ".backup COPY"` does it.
     SQLite::Database live((fs::path(dir) / "uavroute.sqlite").string(), SQLite::OPEN_READONLY);
     live.backup((fs::path(restored) / "uavroute.sqlite").string().c_str(), SQLite::Database::Save);
-    c.call("destinations.add", {{"mission", "m"}, {"destinations", {{{"id", "after"}, {"x", 1}, {"y", 1}}}}});
+    c.call("destinations.add",
+           {{"mission", "m"}, {"destinations", {{{"id", "after"}, {"x", 1}, {"y", 1}}}}});
   }
   UavroutedProcess server(restored);
   Client c(server.address());

@@ -5,10 +5,10 @@
 
 #include <cfloat>
 
+#include "server/metrics.hpp"
 #include "server/protocol/errors.hpp"
 #include "server/protocol/line.hpp"
 #include "server/request_handler.hpp"
-#include "server/metrics.hpp"
 #include "server/service.hpp"
 
 using namespace uavroute;
@@ -212,7 +212,8 @@ TEST_CASE("metrics: requests, errors by code and latency by method are counted",
   Service s(nullptr);
   const std::string before = registry.render();
   with_mission(s);
-  call(s, "destinations.add", {{"mission", "m"}, {"destinations", {{{"id", "q"}, {"x", "1"}, {"y", 2}}}}});
+  call(s, "destinations.add",
+       {{"mission", "m"}, {"destinations", {{{"id", "q"}, {"x", "1"}, {"y", 2}}}}});
   send(s, "not json");
   const std::string after = registry.render();
   const std::string bad = "uavroute_request_errors_total{code=\"-32602\"}";
@@ -221,6 +222,7 @@ TEST_CASE("metrics: requests, errors by code and latency by method are counted",
   CHECK(value_of(after, parse) == std::max(0.0, value_of(before, parse)) + 1);
   CHECK(value_of(after, "uavroute_requests_total") ==
         std::max(0.0, value_of(before, "uavroute_requests_total")) + 3);
-  CHECK(after.find("uavroute_request_seconds_count{method=\"mission.create\"}") != std::string::npos);
+  CHECK(after.find("uavroute_request_seconds_count{method=\"mission.create\"}") !=
+        std::string::npos);
   CHECK(value_of(after, "uavroute_destinations") >= 1);
 }
