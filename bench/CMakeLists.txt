@@ -9,6 +9,8 @@ add_executable(uavroute-bench
   server_bench.cpp
   quality_bench.cpp
   restart_bench.cpp
+  route_quality.cpp
+  route_quality_fleet.cpp
 )
 target_link_libraries(uavroute-bench PRIVATE uavroute_cli_support uavroute_core
   uavroute_incremental uavroute_server uavroute_warnings)

@@ -41,6 +41,7 @@ add_library(uavroute_core STATIC
   route_flight.cpp
   optimiser.cpp
   dubins_moves.cpp
+  best_search.cpp
 )
 # LEMON 1.3 needs std::allocator::construct, which C++20 removed: its one
 # translation unit is C++17 (the later -std flag wins).

@@ -59,19 +59,26 @@ void anneal_fleet(FleetPlan& plan, SearchBudget& budget, SearchRandom& rng,
   const std::size_t n = inst.destinations();
   if (n == 0) return;
   FleetSearch ls(plan);
-  ls.enqueue_all();
-  ls.optimise(budget);
-  for (std::size_t r = 0; r < plan.route_count(); ++r) {
-    if (polish_route(plan, r, budget, rng)) {
-      for (Node d : plan.stops(r))
-        ls.enqueue(d);
+  if (!options.warm) {  // a cold start: every destination's moves, every route's
+    ls.enqueue_all();
+    ls.optimise(budget);
+    for (std::size_t r = 0; r < plan.route_count(); ++r) {
+      if (polish_route(plan, r, budget, rng)) {
+        for (Node d : plan.stops(r))
+          ls.enqueue(d);
+      }
     }
+    ls.optimise(budget);
   }
-  ls.optimise(budget);
   std::vector<std::vector<Node>> best = snapshot(plan);
   double best_cost = plan.cost(), current = best_cost;
   const RuinRecreate rr(inst);
-  std::uint64_t epoch = options.epoch > 0 ? options.epoch : std::max<std::uint64_t>(1000, 20 * n);
+  std::uint64_t epoch = options.epoch;
+  if (epoch == 0) {  // one cooling over a given iteration count, else 20 n and doubling
+    epoch = budget.iterations_left() < (std::uint64_t{1} << 40)
+                ? budget.iterations_left()
+                : std::max<std::uint64_t>(1000, 20 * n);
+  }
   std::uint64_t it = 0;
   const double t0 = options.temperature * inst.scale(), tf = t0 / 100.0;
   const double eps = 1e-9 * inst.scale();
@@ -83,9 +90,14 @@ void anneal_fleet(FleetPlan& plan, SearchBudget& budget, SearchRandom& rng,
     if (!rr.recreate(plan, rng).empty()) {
       plan.rollback();  // some destination fits nowhere now: not a plan
     } else {
-      for (Node d : removed)
-        ls.enqueue(d);
-      ls.optimise(budget);
+      // Local search only where it can make the step pay: when the
+      // recreated plan already beats the current one (measured: as good
+      // per iteration as searching after every step, at about half the cost).
+      if (plan.cost() < current) {
+        for (Node d : removed)
+          ls.enqueue(d);
+        ls.optimise(budget);
+      }
       const double cost = plan.cost();
       // Accept when cost < current − T · ln U (SISR's form of the rule).
       const double u = std::max(rng.unit(), 1e-300);
@@ -104,10 +116,18 @@ void anneal_fleet(FleetPlan& plan, SearchBudget& budget, SearchRandom& rng,
       it = 0;
       epoch *= 2;
       plan = FleetPlan(inst, best);
-      current = best_cost;
+      // Long routes (all the work merged onto few vehicles) gain most from
+      // the single-route search: up to 4 kicks per stop on each, and never
+      // more kicks in all than the epoch just ended had iterations.
+      const std::uint64_t per_stop = std::min<std::uint64_t>(4, epoch / (2 * n));
+      for (std::size_t r = 0; r < plan.route_count(); ++r)
+        polish_route(plan, r, budget, rng, per_stop * plan.size(r));
+      if (plan.cost() < best_cost - eps) best_cost = plan.cost(), best = snapshot(plan);
+      current = plan.cost();
     }
   }
   plan = FleetPlan(inst, best);
+  if (options.warm) return;
   // The best plan's routes polished once more (cut short by the budget).
   for (std::size_t r = 0; r < plan.route_count(); ++r)
     polish_route(plan, r, budget, rng);

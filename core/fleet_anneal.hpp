@@ -11,8 +11,14 @@
 namespace uavroute {
 
 struct AnnealOptions {
-  double temperature = 0.5;  // × the instance's length scale
-  std::uint64_t epoch = 0;   // iterations of the first cooling; 0: 20 · n (at least 1,000)
+  double temperature = 3.0;  // × the instance's length scale
+  /// Iterations of the first cooling; 0: all the iterations of the budget
+  /// when it has a count, else 20 · n (at least 1,000), doubling.
+  std::uint64_t epoch = 0;
+  /// The start is already a good plan (the live plan, searched before):
+  /// skip the sweeps of local search over every destination and route
+  /// before and after the annealing.
+  bool warm = false;
 };
 
 /// Improves `plan` (complete: every destination assigned) while the budget

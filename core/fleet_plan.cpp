@@ -40,23 +40,31 @@ void FleetPlan::refresh(std::size_t r) {
   for (std::size_t i = 0; i < x.stops.size(); ++i) {
     const Node d = x.stops[i];
     x.prefix[i + 1] = x.prefix[i] + inst_->cost(prev, d);
-    route_of_[d] = static_cast<Node>(r);
-    slot_of_[d] = static_cast<std::uint32_t>(i + 1);
     prev = d;
   }
   x.prefix.back() = x.prefix[x.stops.size()] + inst_->cost(prev, inst_->end_node(r));
+  x.shifted = 0;
+  reslot(r, 0);
   total_ += x.prefix.back() - old;
+}
+
+void FleetPlan::reslot(std::size_t r, std::size_t from) {
+  const Route& x = routes_[r];
+  for (std::size_t i = from; i < x.stops.size(); ++i) {
+    route_of_[x.stops[i]] = static_cast<Node>(r);
+    slot_of_[x.stops[i]] = static_cast<std::uint32_t>(i + 1);
+  }
 }
 
 void FleetPlan::save(std::size_t r) {
   if (!trial_ || saved_[r]) return;
   saved_[r] = 1;
-  journal_.emplace_back(r, routes_[r].stops);
+  journal_.emplace_back(r, routes_[r]);
 }
 
 void FleetPlan::begin_trial() {
-  for (const auto& [r, stops] : journal_)
-    saved_[r] = 0;
+  for (const auto& entry : journal_)
+    saved_[entry.first] = 0;
   journal_.clear();
   saved_.resize(routes_.size(), 0);
   saved_unassigned_ = unassigned_;
@@ -66,9 +74,9 @@ void FleetPlan::begin_trial() {
 
 void FleetPlan::rollback() {
   trial_ = false;
-  for (auto& [r, stops] : journal_) {
-    routes_[r].stops = std::move(stops);
-    refresh(r);
+  for (auto& [r, route] : journal_) {
+    routes_[r] = std::move(route);
+    reslot(r, 0);
     saved_[r] = 0;
   }
   journal_.clear();
@@ -84,15 +92,29 @@ void FleetPlan::set_route(std::size_t r, std::vector<Node> stops) {
   refresh(r);
 }
 
+// Removal and insertion shift the prefixes after the change by a constant
+// (no square roots but the three new or old legs); every 64 such updates
+// a full refresh clears the rounding they accumulate.
 void FleetPlan::remove(Node d) {
   const Node r = route_of_[d];
   if (r == kUnassigned) return;
   save(r);
-  auto& s = routes_[r].stops;
-  s.erase(s.begin() + static_cast<std::ptrdiff_t>(slot_of_[d] - 1));
+  Route& x = routes_[r];
+  const std::size_t s = slot_of_[d];
+  const double delta =
+      inst_->cost(at(r, s - 1), at(r, s + 1)) - (x.prefix[s + 1] - x.prefix[s - 1]);
+  x.stops.erase(x.stops.begin() + static_cast<std::ptrdiff_t>(s - 1));
+  x.prefix.erase(x.prefix.begin() + static_cast<std::ptrdiff_t>(s));
+  for (std::size_t j = s; j < x.prefix.size(); ++j)
+    x.prefix[j] += delta;
+  total_ += delta;
   route_of_[d] = kUnassigned;
   unassigned_.push_back(d);
-  refresh(r);
+  if (++x.shifted > 64) {
+    refresh(r);
+  } else {
+    reslot(r, s - 1);
+  }
 }
 
 void FleetPlan::insert(Node d, std::size_t r, std::size_t slot) {
@@ -101,9 +123,20 @@ void FleetPlan::insert(Node d, std::size_t r, std::size_t slot) {
   *it = unassigned_.back();
   unassigned_.pop_back();
   save(r);
-  auto& s = routes_[r].stops;
-  s.insert(s.begin() + static_cast<std::ptrdiff_t>(slot - 1), d);
-  refresh(r);
+  Route& x = routes_[r];
+  const Node a = at(r, slot - 1), b = at(r, slot);
+  const double in = inst_->cost(a, d);
+  const double delta = in + inst_->cost(d, b) - (x.prefix[slot] - x.prefix[slot - 1]);
+  x.stops.insert(x.stops.begin() + static_cast<std::ptrdiff_t>(slot - 1), d);
+  x.prefix.insert(x.prefix.begin() + static_cast<std::ptrdiff_t>(slot), x.prefix[slot - 1] + in);
+  for (std::size_t j = slot + 1; j < x.prefix.size(); ++j)
+    x.prefix[j] += delta;
+  total_ += delta;
+  if (++x.shifted > 64) {
+    refresh(r);
+  } else {
+    reslot(r, slot - 1);
+  }
 }
 
 double FleetPlan::check() const {

@@ -74,8 +74,10 @@ class FleetPlan {
   struct Route {
     std::vector<Node> stops;
     std::vector<double> prefix;  // size + 2 entries
+    int shifted = 0;             // incremental updates since the last full refresh
   };
   void refresh(std::size_t r);
+  void reslot(std::size_t r, std::size_t from);
   void save(std::size_t r);
 
   const SearchInstance* inst_;
@@ -87,7 +89,7 @@ class FleetPlan {
   // The journal.
   bool trial_ = false;
   std::vector<char> saved_;
-  std::vector<std::pair<std::size_t, std::vector<Node>>> journal_;
+  std::vector<std::pair<std::size_t, Route>> journal_;
   std::vector<Node> saved_unassigned_;
   double saved_total_ = 0.0;
 };

@@ -276,10 +276,11 @@ ForestBound forest_bound(const SearchInstance& inst, const SearchBudget& budget,
   AscentSchedule schedule;
   schedule.step = 0.05 * inst.scale();
   schedule.min_step = 1e-7 * inst.scale();
-  // LKH's initial period is N/2 (at least 100); 100 for every size gives
-  // bounds within 0.1% of that at a tenth of the iterations on TSPLIB's
-  // 1,000–4,500-city instances (measured; docs/algorithms.md).
-  schedule.period = options.period > 0 ? options.period : 100;
+  // LKH's initial period is N/2 (at least 100). 50 for every size gives
+  // bounds within 0.1% of that on TSPLIB's instances (pr1002: 0.91% below
+  // the optimum against 0.89%) in a fifth of the iterations at 1,000 cities
+  // and a tenth at 4,461 (measured; docs/algorithms.md).
+  schedule.period = options.period > 0 ? options.period : 50;
   schedule.max_iterations = options.max_iterations;
   const AscentResult r = subgradient_ascent(
       pi0,

@@ -50,26 +50,48 @@ const std::vector<Angle>& start_headings(const StartPlan& start, std::size_t v) 
   return v < start.headings.size() ? start.headings[v] : none;
 }
 
-// One vehicle: iterated local search on its order.
-void search_one(FleetPlan& plan, SearchBudget& budget, SearchRandom& rng) {
+// Iterated local search on vehicle v's order (every other route empty).
+void search_one(FleetPlan& plan, std::size_t v, SearchBudget& budget, SearchRandom& rng) {
   const SearchInstance& inst = plan.instance();
-  const std::vector<Node> stops = plan.stops(0);
+  const std::vector<Node> stops = plan.stops(v);
   std::vector<Point> pts;
   for (Node d : stops)
     pts.push_back(inst.point(d));
   std::vector<std::size_t> identity(stops.size());
   for (std::size_t i = 0; i < identity.size(); ++i)
     identity[i] = i;
-  const auto order = optimise_route_order(inst.vehicle(0).start.point(), pts, inst.vehicle(0).end,
+  const auto order = optimise_route_order(inst.vehicle(v).start.point(), pts, inst.vehicle(v).end,
                                           identity, budget, rng);
   std::vector<Node> next;
   for (std::size_t i : order)
     next.push_back(stops[i]);
-  const double before = plan.length(0);
-  plan.set_route(0, next);
-  if (!(plan.length(0) <= before) || !inst.objective().allows(inst.vehicle(0), plan.length(0))) {
-    plan.set_route(0, stops);
+  const double before = plan.length(v);
+  plan.set_route(v, next);
+  if (!(plan.length(v) <= before) || !inst.objective().allows(inst.vehicle(v), plan.length(v))) {
+    plan.set_route(v, stops);
   }
+}
+
+// With every vehicle starting and ending at one and the same point, no
+// range and the total objective, one vehicle flying everything is optimal:
+// joining two routes at the shared depot never lengthens them (triangle
+// inequality). Returns that vehicle (the smallest turning radius), or -1.
+// (Not so when start and end differ: the idle vehicle still flies start →
+// end, and joining can cost up to that leg.)
+std::ptrdiff_t merged_vehicle(const SearchInstance& inst) {
+  if (inst.objective().kind() != ObjectiveKind::total || inst.vehicles() < 2) return -1;
+  std::ptrdiff_t best = 0;
+  for (std::size_t v = 0; v < inst.vehicles(); ++v) {
+    const SearchVehicle& x = inst.vehicle(v);
+    if (!(x.start.point() == inst.vehicle(0).start.point()) || !(x.end == x.start.point()) ||
+        std::isfinite(x.max_length)) {
+      return -1;
+    }
+    if (x.turn_radius < inst.vehicle(static_cast<std::size_t>(best)).turn_radius) {
+      best = static_cast<std::ptrdiff_t>(v);
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -96,12 +118,23 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
   }
   SearchBudget budget(options.time_limit, options.iterations, options.stop);
   SearchRandom rng(options.seed);
+  const std::ptrdiff_t merged = merged_vehicle(inst);
   if (m == 1) {
-    search_one(plan, budget, rng);
+    search_one(plan, 0, budget, rng);
+  } else if (merged >= 0) {
+    const std::size_t v = static_cast<std::size_t>(merged);
+    std::vector<Node> all;
+    for (std::size_t r = 0; r < m; ++r) {
+      all.insert(all.end(), plan.stops(r).begin(), plan.stops(r).end());
+      if (r != v) plan.set_route(r, {});
+    }
+    plan.set_route(v, all);
+    search_one(plan, v, budget, rng);
   } else if (m > 1) {
     AnnealOptions anneal;
     anneal.temperature = options.temperature;
     anneal.epoch = options.epoch;
+    anneal.warm = options.warm;
     anneal_fleet(plan, budget, rng, anneal);
   }
   out.iterations = budget.iterations_done();

@@ -9,11 +9,13 @@
 //  - several: inter- and intra-route local search (fleet_search.hpp), each
 //    route polished by the single-route moves, then ruin and recreate with
 //    string removals (ruin_recreate.hpp) accepted by simulated annealing,
-//    each step followed by local search around it; one iteration = one
-//    ruin-and-recreate step. The temperature falls from `temperature` to
-//    `temperature` / 100 (× the instance's length scale) over `epoch`
-//    iterations, then each later epoch, twice as long, restarts from the
-//    best plan.
+//    followed by local search around the step when it beat the current
+//    plan; one iteration = one ruin-and-recreate step. The temperature
+//    falls from `temperature` to `temperature` / 100 (× the instance's
+//    length scale, the mean nearest-neighbour distance) over one epoch:
+//    with an iteration count, the whole run; with a time limit only,
+//    20 · n iterations, and each later epoch, twice as long, restarts from
+//    the best plan (so the schedule never depends on the clock).
 // Then each Dubins vehicle's order is flown with arrival headings by
 // dynamic programming (and, where legs are a few turning radii, its order
 // is improved again by real flight lengths, dubins_moves.hpp).
@@ -44,8 +46,12 @@ struct OptimiserOptions {
   double time_limit = 1.0;                  // seconds; ≤ 0: no deadline
   const std::atomic<bool>* stop = nullptr;  // raised by another thread: stop now
   int headings = 16;                        // per destination, for the heading DP
-  double temperature = 0.5;                 // the annealing's start (× instance scale)
-  std::uint64_t epoch = 0;                  // the first cooling's iterations; 0: 20 · n
+  double temperature = 3.0;                 // the annealing's start (× instance scale)
+  std::uint64_t epoch = 0;                  // the first cooling's iterations; 0: see above
+  /// The start has been searched before (the live plan): skip the first
+  /// sweep of local search over every destination, start ruin and recreate
+  /// at once. Saves a few milliseconds per call at 1,000 destinations.
+  bool warm = false;
 };
 
 /// A start plan: routes[v] is vehicle v's destinations in flying order.

@@ -4,16 +4,11 @@
 #include <cmath>
 #include <limits>
 
-#include "core/nearest.hpp"
-
 namespace uavroute {
 
 RuinRecreate::RuinRecreate(const SearchInstance& instance, const RuinOptions& options)
     : inst_(instance), options_(options) {
   const std::size_t n = instance.destinations();
-  const std::vector<Point> dests(instance.points().begin(),
-                                 instance.points().begin() + static_cast<std::ptrdiff_t>(n));
-  near_ = nearest_neighbours(dests, options.neighbours);
   depot_distance_.assign(n, std::numeric_limits<double>::infinity());
   for (std::uint32_t d = 0; d < n; ++d) {
     for (std::uint32_t v : instance.near_vehicles(d)) {
@@ -62,7 +57,7 @@ std::vector<RuinRecreate::Node> RuinRecreate::ruin(FleetPlan& plan, SearchRandom
     }
   };
   walk(seed);
-  for (std::uint32_t c : near_[seed]) {
+  for (std::uint32_t c : near(seed)) {
     if (ruined.size() >= ks) break;
     walk(c);
   }
@@ -86,9 +81,10 @@ RuinRecreate::Position RuinRecreate::best_position(const FleetPlan& plan, Node d
       best = {static_cast<Node>(r), q + 1, delta};
     }
   };
-  const std::size_t near = std::min(options_.insert_near, near_[d].size());
-  for (std::size_t k = 0; k < near; ++k) {
-    const Node v = near_[d][k];
+  const std::vector<std::uint32_t>& close = near(d);
+  const std::size_t count = std::min(options_.insert_near, close.size());
+  for (std::size_t k = 0; k < count; ++k) {
+    const Node v = close[k];
     const Node r = plan.route_of(v);
     if (r == FleetPlan::kUnassigned) continue;
     consider(r, plan.slot_of(v) - 1);

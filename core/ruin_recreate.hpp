@@ -5,10 +5,10 @@
 // length of them) is cut. Recreate: put the removed destinations back one
 // by one (in random order, or farthest from a depot first, or nearest
 // first) at the cheapest allowed position next to one of their nearest
-// destinations or at a nearby vehicle's start or end, skipping each
-// candidate position with probability `blink` (the "blinks" that keep the
-// greedy insertion from always making the same choice). Positions are
-// judged by the instance's Objective and range rules.
+// destinations (the instance's wide neighbour lists) or at a nearby vehicle's start or end,
+// skipping each candidate position with probability `blink` (the "blinks" that keep the greedy
+// insertion from always making the same choice). Positions are judged by the instance's Objective
+// and range rules.
 #pragma once
 
 #include <vector>
@@ -22,8 +22,7 @@ struct RuinOptions {
   double mean_removed = 10.0;    // c̄: destinations removed on average
   std::size_t max_string = 10;   // L_max: the longest string cut
   double blink = 0.01;           // probability of skipping a candidate position
-  std::size_t neighbours = 40;   // the walk's and the insertion's candidate lists
-  std::size_t insert_near = 12;  // of those, the ones whose positions an insertion tries
+  std::size_t insert_near = 12;  // of the instance's wide neighbours, those an insertion tries
 };
 
 class RuinRecreate {
@@ -52,7 +51,7 @@ class RuinRecreate {
  private:
   const SearchInstance& inst_;
   RuinOptions options_;
-  std::vector<std::vector<std::uint32_t>> near_;
+  const std::vector<std::uint32_t>& near(Node d) const { return inst_.wide_neighbours(d); }
   std::vector<double> depot_distance_;
 };
 

@@ -46,7 +46,17 @@ SearchInstance::SearchInstance(std::vector<SearchVehicle> vehicles, std::vector<
   // Neighbour lists over destinations only (the grid sees the first n points).
   const std::vector<Point> dests(points_.begin(),
                                  points_.begin() + static_cast<std::ptrdiff_t>(n_));
-  neighbours_ = nearest_neighbours(dests, options.neighbours);
+  if (options.wide_neighbours > options.neighbours) {
+    // One query for both lists: the short one is the wide one's head.
+    wide_ = nearest_neighbours(dests, options.wide_neighbours);
+    neighbours_.resize(n_);
+    for (std::size_t d = 0; d < n_; ++d) {
+      const std::size_t k = std::min(options.neighbours, wide_[d].size());
+      neighbours_[d].assign(wide_[d].begin(), wide_[d].begin() + static_cast<std::ptrdiff_t>(k));
+    }
+  } else {
+    neighbours_ = nearest_neighbours(dests, options.neighbours);
+  }
   double sum = 0.0;
   std::size_t counted = 0;
   for (std::size_t d = 0; d < n_; ++d) {

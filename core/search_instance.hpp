@@ -55,6 +55,9 @@ class Objective {
 struct SearchInstanceOptions {
   std::size_t neighbours = 10;  // per destination, for the moves
   std::size_t depots = 4;       // nearest vehicle starts/ends per destination
+  /// A longer list for ruin and recreate (its walk and its insertions); 0:
+  /// `neighbours` serves (cheaper to build: for short, repeated searches).
+  std::size_t wide_neighbours = 40;
 };
 
 class SearchInstance {
@@ -87,6 +90,10 @@ class SearchInstance {
 
   /// The k nearest other destinations of destination d, nearest first.
   const std::vector<std::uint32_t>& neighbours(std::uint32_t d) const { return neighbours_[d]; }
+  /// The wider list (wide_neighbours nearest, or `neighbours(d)`).
+  const std::vector<std::uint32_t>& wide_neighbours(std::uint32_t d) const {
+    return wide_.empty() ? neighbours_[d] : wide_[d];
+  }
   /// The vehicles whose start or end is nearest to destination d.
   const std::vector<std::uint32_t>& near_vehicles(std::uint32_t d) const {
     return near_vehicles_[d];
@@ -101,6 +108,7 @@ class SearchInstance {
   std::vector<Point> points_;
   Objective objective_;
   std::vector<std::vector<std::uint32_t>> neighbours_;
+  std::vector<std::vector<std::uint32_t>> wide_;
   std::vector<std::vector<std::uint32_t>> near_vehicles_;
   double scale_ = 1.0;
 };

@@ -33,6 +33,7 @@ add_executable(uavroute_tests
   core/bounds_test.cpp
   core/fleet_search_test.cpp
   core/optimiser_test.cpp
+  core/best_search_test.cpp
   incremental/forest_test.cpp
   incremental/mission_test.cpp
   server/service_test.cpp

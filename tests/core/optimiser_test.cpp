@@ -157,6 +157,10 @@ TEST_CASE("optimiser: at the exact optimum of small fleets", "[optimiser][oracle
     const std::size_t n = 1 + static_cast<std::size_t>(trial) % 9;
     const std::size_t m = 1 + static_cast<std::size_t>(trial) % 3;
     Case c = random_case(rng, n, m, 0.0, trial % 2 == 0, 100.0);
+    if (trial % 5 == 4) {  // one base for all: one UAV flying everything is optimal
+      for (auto& v : c.vehicles)
+        v.start = c.vehicles[0].start, v.end = c.vehicles[0].end;
+    }
     const SearchInstance inst(c.vehicles, c.dests);
     std::vector<Point> starts, ends;
     for (const auto& v : c.vehicles)
@@ -175,4 +179,32 @@ TEST_CASE("optimiser: at the exact optimum of small fleets", "[optimiser][oracle
   // never more than 2% above.
   CHECK(optimal >= cases - 3);
   CHECK(worst < 1.02);
+}
+
+TEST_CASE("optimiser: warm calls on a searched plan stay valid and never worse", "[optimiser]") {
+  std::mt19937_64 rng(89);
+  Case c = random_case(rng, 200, 4, 0.0, false);
+  SearchInstanceOptions cheap;
+  cheap.wide_neighbours = 0;  // what a caller repeating short searches would build
+  const SearchInstance inst(c.vehicles, c.dests, Objective{}, cheap);
+  OptimiserOptions o;
+  o.iterations = 2000;
+  o.time_limit = 0.0;
+  OptimiserResult r = optimise_plan(inst, c.start, o);
+  for (int call = 0; call < 10; ++call) {
+    StartPlan next;
+    next.routes.resize(4);
+    for (const Route& route : r.routes)
+      next.routes[route.uav].assign(route.sequence.begin(), route.sequence.end());
+    OptimiserOptions warm;
+    warm.warm = true;
+    warm.iterations = 50;
+    warm.time_limit = 0.0;
+    warm.seed = static_cast<std::uint64_t>(call);
+    const OptimiserResult again = optimise_plan(inst, next, warm);
+    REQUIRE(each_once(again, 200));
+    REQUIRE(again.start_cost == Approx(r.cost).epsilon(1e-12));
+    REQUIRE(again.cost <= again.start_cost);
+    r = again;
+  }
 }
