@@ -58,31 +58,31 @@ void fleet_quality_table(const QualityOptions& options) {
                       {5000, 50, false, std::min(long_seconds, 5.0)}};
   std::printf("## Fleets (r = 0, each UAV returning home): best against the bounds\n\n");
   std::printf(
-      "W: the MVA forest weight; bound: the certified lower bound best reports (the\n"
-      "larger of W and the Lagrangian forest bound). best after %.0f s: median of %d\n"
-      "seeds (min–max of best / bound); time and memory of the longer run.\n\n",
-      seconds, repeat);
+      "W: the MVA forest weight. bound: the tightest certified lower bound best\n"
+      "reported in any run (the larger of W and the Lagrangian forest bound); `1 s\n"
+      "bound`: the weakest a %.0f s run reported. best after %.0f s: median of %d\n"
+      "seeds (min–max of best / bound); time and peak memory of the longer run.\n\n",
+      seconds, seconds, repeat);
   std::printf(
-      "| destinations | UAVs | bases | MVA | W | bound | best %.0f s | / W | / bound "
-      "(spread) | longer run | best | / W | / bound | peak memory |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
-      seconds);
+      "| destinations | UAVs | bases | MVA | W | %.0f s bound | bound | best %.0f s | / W | "
+      "/ bound (spread) | longer run | best | / W | / bound | peak memory |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+      seconds, seconds);
   for (const Row& row : rows) {
     const Problem p = fleet(row.n, row.m, row.one_base, 1000 + row.n);
     const Solution mva = solve_mva(p);
-    std::vector<double> costs, ratios;
-    double bound = mva.lower_bound;
+    std::vector<double> costs;
+    double bound = mva.lower_bound, weakest = 1e300;
     for (int k = 1; k <= repeat; ++k) {
       BestSearchOptions o;
       o.time_limit = seconds;
       o.seed = static_cast<std::uint64_t>(k);
       const Solution s = best_search(p, o);
       costs.push_back(s.cost);
-      ratios.push_back(s.cost / s.lower_bound);
       bound = std::max(bound, s.lower_bound);
+      weakest = std::min(weakest, s.lower_bound);
     }
     std::sort(costs.begin(), costs.end());
-    std::sort(ratios.begin(), ratios.end());
     const double med = costs[costs.size() / 2];
     double long_cost = 0.0, long_time = 0.0;
     if (row.long_s > 0.0) {
@@ -95,11 +95,12 @@ void fleet_quality_table(const QualityOptions& options) {
       bound = std::max(bound, s.lower_bound);
     }
     std::printf(
-        "| %zu | %zu | %s | %.0f | %.0f | %.0f | %.0f | %.3f | %.3f (%.3f–%.3f) | %.1f s "
-        "| %.0f | %.3f | %.3f | %ld MiB |\n",
+        "| %zu | %zu | %s | %.0f | %.0f | %.0f | %.0f | %.0f | %.3f | %.3f (%.3f–%.3f) | "
+        "%.1f s | %.0f | %.3f | %.3f | %ld MiB |\n",
         row.n, row.m, row.one_base ? "1" : std::to_string(row.m).c_str(), mva.cost, mva.lower_bound,
-        bound, med, med / mva.lower_bound, med / bound, ratios.front(), ratios.back(), long_time,
-        long_cost, long_cost / mva.lower_bound, long_cost / bound, peak_rss_mib());
+        weakest, bound, med, med / mva.lower_bound, med / bound, costs.front() / bound,
+        costs.back() / bound, long_time, long_cost, long_cost / mva.lower_bound, long_cost / bound,
+        peak_rss_mib());
     std::fflush(stdout);
   }
   std::printf("\n");

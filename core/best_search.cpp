@@ -1,6 +1,7 @@
 #include "core/best_search.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -58,7 +59,9 @@ Solution best_search(const Problem& problem, const BestSearchOptions& options) {
     const Solution alt = solve_alternating(problem);
     if (alt.cost < chapter.cost) chapter = alt;
   }
-  // The bound first, with at most a fifth of the time.
+  // The bound first, with at most a fifth of the time; the search gets
+  // what is left.
+  const auto t0 = std::chrono::steady_clock::now();
   const double limit = options.time_limit > 0.0 ? options.time_limit : 0.0;
   ForestBound bound;
   {
@@ -66,10 +69,11 @@ Solution best_search(const Problem& problem, const BestSearchOptions& options) {
                               std::numeric_limits<std::uint64_t>::max(), options.stop);
     bound = forest_bound(inst, budget);
   }
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   OptimiserOptions o;
   o.seed = options.seed;
   o.iterations = options.iterations;
-  o.time_limit = limit > 0.0 ? std::max(1e-3, limit - 0.2 * limit) : 0.0;
+  o.time_limit = limit > 0.0 ? std::max(1e-3, limit - spent) : 0.0;
   o.stop = options.stop;
   o.headings = options.headings;
   const OptimiserResult r = optimise_plan(inst, start_from(chapter, m), o);

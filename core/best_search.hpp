@@ -6,7 +6,9 @@
 //    chapter's algorithm on the same problem.
 //  - Bound: the larger of the MVA forest weight W and the Lagrangian
 //    root-joined forest bound (for one UAV, the Held–Karp bound of its
-//    path), whose ascent gets at most a fifth of the time limit.
+//    path), whose ascent gets at most a fifth of the time limit (the search
+//    gets the rest; the complete-graph check of the bound, O(N²), is not
+//    cut short, ~0.1 s at 5,000 destinations).
 //  - Idle UAVs: a UAV given no destinations flies straight home when its
 //    home is not where it is (MVA lists no route for it).
 #pragma once

@@ -21,9 +21,26 @@ double dist(const Point& a, const Point& b) {
   return std::sqrt(squared_distance(a, b));
 }
 
+// The position of (x, y) in [0, 2¹⁶)² along a Hilbert curve.
+std::uint64_t hilbert(std::uint32_t x, std::uint32_t y) {
+  std::uint64_t d = 0;
+  for (std::uint32_t s = 1u << 15; s > 0; s >>= 1) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) x = s - 1 - x, y = s - 1 - y;
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
 // The tree's vertices: destinations 0 .. n-1, ends n .. n+m-1 (vehicle v's
 // end is n + v), and the root n + m standing for every start. A root edge
-// remembers the vehicle whose start it leaves from.
+// remembers the vehicle whose start it leaves from. Inside, vertices are
+// numbered along a Hilbert curve through their points, so that a vertex's
+// neighbours sit near it in memory (the spanning tree's inner loop is bound
+// by memory access).
 class ForestGraph {
  public:
   struct Arc {
@@ -68,18 +85,49 @@ class ForestGraph {
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     const std::size_t nv = vertices();
+    relabel();
     start_.assign(nv + 1, 0);
     for (const auto& [a, b, via] : edges)
-      ++start_[a + 1], ++start_[b + 1];
+      ++start_[label_[a] + 1], ++start_[label_[b] + 1];
     for (std::size_t i = 1; i <= nv; ++i)
       start_[i] += start_[i - 1];
     arcs_.resize(start_[nv]);
     std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
     for (const auto& [a, b, via] : edges) {
       const double c = dist(position(a, via), position(b, via));
-      arcs_[fill[a]++] = {b, via, c};
-      arcs_[fill[b]++] = {a, via, c};
+      arcs_[fill[label_[a]]++] = {label_[b], via, c};
+      arcs_[fill[label_[b]]++] = {label_[a], via, c};
     }
+  }
+
+  // label_[x]: the inner number of vertex x; node_of_[i]: the instance node
+  // pricing inner vertex i (the root last, priced 0).
+  void relabel() {
+    const std::size_t nv = vertices();
+    double x0 = 0.0, y0 = 0.0, x1 = 1.0, y1 = 1.0;
+    for (std::uint32_t x = 0; x + 1 < nv; ++x) {
+      const Point p = position(x, 0);
+      if (x == 0) x0 = x1 = p.x, y0 = y1 = p.y;
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+      y1 = std::max(y1, p.y);
+    }
+    const double scale = 65535.0 / std::max({x1 - x0, y1 - y0, 1e-300});
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+    for (std::uint32_t x = 0; x + 1 < nv; ++x) {
+      const Point p = position(x, 0);
+      keyed.emplace_back(hilbert(static_cast<std::uint32_t>((p.x - x0) * scale),
+                                 static_cast<std::uint32_t>((p.y - y0) * scale)),
+                         x);
+    }
+    std::sort(keyed.begin(), keyed.end());
+    label_.assign(nv, 0);
+    node_of_.assign(nv, 0);
+    for (std::uint32_t i = 0; i < keyed.size(); ++i) {
+      label_[keyed[i].second] = i;
+      node_of_[i] = node(keyed[i].second);
+    }
+    label_[nv - 1] = static_cast<std::uint32_t>(nv - 1);
+    node_of_[nv - 1] = kNoVia;
   }
 
   std::size_t vertices() const { return n_ + m_ + 1; }
@@ -102,11 +150,11 @@ class ForestGraph {
   /// the root with an indexed binary heap (decrease-key): O(E + N log N).
   double evaluate(const std::vector<double>& pi, std::vector<double>& g) const {
     const std::size_t nv = vertices();
-    const std::uint32_t root = root_vertex();
+    const std::uint32_t root = static_cast<std::uint32_t>(nv - 1);  // inner numbering
     std::fill(g.begin(), g.end(), 0.0);
     price_.resize(nv);
     for (std::uint32_t x = 0; x + 1 < nv; ++x)
-      price_[x] = pi[node(x)];
+      price_[x] = pi[node_of_[x]];
     price_[root] = 0.0;
     key_.assign(nv, kInf);
     from_.assign(nv, root);
@@ -128,12 +176,13 @@ class ForestGraph {
         }
       }
       if (joined == nv) break;
-      if (heap_.empty())
+      if (heap_.empty()) {
         throw Error(Errc::infeasible, "destinations", "candidate graph not connected");
+      }
       x = heap_pop();
       weight += key_[x];
-      g[node(x)] += 1.0;
-      if (from_[x] != root) g[node(from_[x])] += 1.0;
+      g[node_of_[x]] += 1.0;
+      if (from_[x] != root) g[node_of_[from_[x]]] += 1.0;
       if (via_[x] != kNoVia) g[inst_.start_node(via_[x])] += 1.0;
     }
     return weight - subtract_targets(pi, g);
@@ -199,6 +248,7 @@ class ForestGraph {
   std::size_t n_ = 0, m_ = 0;
   std::vector<std::size_t> start_;
   std::vector<Arc> arcs_;
+  std::vector<std::uint32_t> label_, node_of_;
   // Scratch space of evaluate (one ascent runs on one thread).
   mutable std::vector<double> price_, key_;
   mutable std::vector<std::uint32_t> from_, via_, heap_, where_;
@@ -210,6 +260,9 @@ double forest_bound_at(const SearchInstance& inst, const std::vector<double>& pi
   const std::size_t n = inst.destinations(), m = inst.vehicles();
   if (m == 0) throw Error(Errc::invalid_argument, "vehicles", "the forest bound needs a vehicle");
   if (pi.size() != inst.nodes()) throw Error(Errc::invalid_argument, "pi", "one entry per node");
+  for (double x : pi) {
+    if (!std::isfinite(x)) throw Error(Errc::non_finite, "pi", "π must be finite");
+  }
   // Dense Prim from the root over destinations and ends: key[x] is the
   // cheapest priced edge from the tree to x.
   const std::size_t nv = n + m;
@@ -272,7 +325,12 @@ ForestBound forest_bound(const SearchInstance& inst, const SearchBudget& budget,
   const std::size_t nodes = inst.nodes();
   const ForestGraph graph(inst, options.neighbours);
   std::vector<double> pi0(nodes, 0.0);
-  if (options.warm.size() == nodes) pi0 = options.warm;
+  if (options.warm.size() == nodes) {
+    for (double x : options.warm) {
+      if (!std::isfinite(x)) throw Error(Errc::non_finite, "warm", "π must be finite");
+    }
+    pi0 = options.warm;
+  }
   AscentSchedule schedule;
   schedule.step = 0.05 * inst.scale();
   schedule.min_step = 1e-7 * inst.scale();

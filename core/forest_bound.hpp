@@ -34,8 +34,9 @@ struct ForestBoundOptions {
   int max_iterations = 0;           // 0: the full schedule
   int period = 0;                   // the ascent's initial period; 0: automatic
   std::size_t dense_limit = 20000;  // the complete-graph check's size limit (vertices)
-  /// π from an earlier call, indexed by node (instance.nodes() entries), or
-  /// empty. A warm start reaches a good bound in fewer iterations.
+  /// π from an earlier call, indexed by node (instance.nodes() entries;
+  /// any other size is ignored), finite. A warm start reaches a good bound
+  /// in fewer iterations.
   std::vector<double> warm;
 };
 

@@ -100,6 +100,12 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
                               const OptimiserOptions& options) {
   check_start(inst, start);
   if (options.headings < 1) throw Error(Errc::invalid_argument, "headings", "at least 1");
+  if (std::isnan(options.time_limit)) {
+    throw Error(Errc::invalid_argument, "time_limit", "a number of seconds (≤ 0: none)");
+  }
+  if (!(std::isfinite(options.temperature) && options.temperature >= 0.0)) {
+    throw Error(Errc::invalid_argument, "temperature", "must be finite and >= 0");
+  }
   OptimiserResult out;
   const std::size_t m = inst.vehicles();
   // The start as flown now.

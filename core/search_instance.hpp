@@ -23,12 +23,13 @@
 
 namespace uavroute {
 
+/// A vehicle: Dubins legs leave `start` with its heading (a UAV that may
+/// take off in any direction is given the heading it will take).
 struct SearchVehicle {
   Pose start;
-  Point end;                  // where the route ends (home)
-  double turn_radius = 0.0;   // 0: straight legs
-  bool start_heading = true;  // Dubins legs leave `start` with its heading
-  double speed = 1.0;         // m/s (time = length / speed)
+  Point end;                                                    // where the route ends (home)
+  double turn_radius = 0.0;                                     // 0: straight legs
+  double speed = 1.0;                                           // m/s (time = length / speed)
   double max_length = std::numeric_limits<double>::infinity();  // range
 };
 

@@ -208,3 +208,36 @@ TEST_CASE("optimiser: warm calls on a searched plan stay valid and never worse",
     r = again;
   }
 }
+
+TEST_CASE("optimiser: bad starts and options are named, nothing searched", "[optimiser][errors]") {
+  std::mt19937_64 rng(97);
+  Case c = random_case(rng, 10, 2, 0.0, false);
+  const SearchInstance inst(c.vehicles, c.dests);
+  StartPlan twice = c.start;
+  twice.routes[1].push_back(twice.routes[0].front());
+  CHECK_THROWS_WITH(optimise_plan(inst, twice), Catch::Contains("routes"));
+  StartPlan outside = c.start;
+  outside.routes[0].push_back(10);
+  CHECK_THROWS_WITH(optimise_plan(inst, outside), Catch::Contains("routes"));
+  StartPlan short_headings = c.start;
+  short_headings.headings = {{0.0}, {}};
+  CHECK_THROWS_WITH(optimise_plan(inst, short_headings), Catch::Contains("headings[0]"));
+  StartPlan missing = c.start;
+  missing.routes.pop_back();
+  CHECK_THROWS_WITH(optimise_plan(inst, missing), Catch::Contains("routes"));
+  OptimiserOptions o;
+  o.time_limit = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(optimise_plan(inst, c.start, o), Catch::Contains("time_limit"));
+  o.time_limit = 1.0;
+  o.temperature = -1.0;
+  CHECK_THROWS_WITH(optimise_plan(inst, c.start, o), Catch::Contains("temperature"));
+  std::vector<SearchVehicle> bad = c.vehicles;
+  bad[1].speed = 0.0;
+  CHECK_THROWS_WITH(SearchInstance(bad, c.dests), Catch::Contains("vehicles[1].speed"));
+  bad = c.vehicles;
+  bad[0].max_length = -1.0;
+  CHECK_THROWS_WITH(SearchInstance(bad, c.dests), Catch::Contains("vehicles[0].max_length"));
+  std::vector<Point> dests = c.dests;
+  dests[3].y = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(SearchInstance(c.vehicles, dests), Catch::Contains("destinations[3]"));
+}
