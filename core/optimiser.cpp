@@ -94,6 +94,18 @@ std::ptrdiff_t merged_vehicle(const SearchInstance& inst) {
   return best;
 }
 
+// Whether some Dubins vehicle's legs will be a few turning radii: the
+// destinations' mean nearest-neighbour distance under 3 r (a tour's mean
+// leg is about 1.2–1.5 times that; dubins_moves.hpp pays below 4 r).
+bool dense_fleet(const SearchInstance& inst) {
+  for (std::size_t v = 0; v < inst.vehicles(); ++v) {
+    if (inst.vehicle(v).turn_radius > 0.0 && inst.scale() < 3.0 * inst.vehicle(v).turn_radius) {
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start,
@@ -124,9 +136,17 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
   }
   SearchBudget budget(options.time_limit, options.iterations, options.stop);
   SearchRandom rng(options.seed);
+  // Where a Dubins vehicle's legs will be a few radii, the order found with
+  // straight legs is only a start: the straight search stops after 10
+  // iterations per destination (a count, so the run stays deterministic)
+  // and leaves the rest of the time to the moves judged by real lengths.
+  SearchBudget straight = dense_fleet(inst)
+                              ? budget.child(std::min<std::uint64_t>(
+                                    options.iterations, 10 * inst.destinations() + 100))
+                              : budget;
   const std::ptrdiff_t merged = merged_vehicle(inst);
   if (m == 1) {
-    search_one(plan, 0, budget, rng);
+    search_one(plan, 0, straight, rng);
   } else if (merged >= 0) {
     const std::size_t v = static_cast<std::size_t>(merged);
     std::vector<Node> all;
@@ -135,15 +155,15 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
       if (r != v) plan.set_route(r, {});
     }
     plan.set_route(v, all);
-    search_one(plan, v, budget, rng);
+    search_one(plan, v, straight, rng);
   } else if (m > 1) {
     AnnealOptions anneal;
     anneal.temperature = options.temperature;
     anneal.epoch = options.epoch;
     anneal.warm = options.warm;
-    anneal_fleet(plan, budget, rng, anneal);
+    anneal_fleet(plan, straight, rng, anneal);
   }
-  out.iterations = budget.iterations_done();
+  out.iterations = straight.iterations_done();
   for (std::size_t v = 0; v < m; ++v) {
     const bool same = plan.stops(v) == start.routes[v];
     out.routes.push_back(plan_route(inst, v, plan.stops(v), options.headings,
