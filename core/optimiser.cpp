@@ -178,10 +178,20 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
     if (same && start_routes[v].length < out.routes[v].length) out.routes[v] = start_routes[v];
   }
   out.cost = total(out.routes);
-  if (complete && !(out.cost < out.start_cost)) {
+  // Ranges are judged on straight lengths during the search; a Dubins
+  // flight is longer, so the flown routes are checked again.
+  const auto within_ranges = [&](const std::vector<Route>& routes) {
+    for (std::size_t v = 0; v < m; ++v) {
+      if (!inst.objective().allows(inst.vehicle(v), routes[v].length)) return false;
+    }
+    return true;
+  };
+  const bool start_ok = within_ranges(start_routes);
+  if (complete && (!(out.cost < out.start_cost) || (start_ok && !within_ranges(out.routes)))) {
     out.routes = start_routes;
     out.cost = out.start_cost;
   }
+  out.unassigned = plan.unassigned();
   out.improved = out.cost < out.start_cost || !complete;
   return out;
 }

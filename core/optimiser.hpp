@@ -25,7 +25,9 @@
 // costlier than the start as flown (real Dubins lengths for Dubins
 // vehicles); every destination of the start is in exactly one route, and
 // no route is longer than its vehicle's max_length unless the start's
-// already was. Deterministic: the same instance, start, seed and iteration
+// already was (ranges are judged on straight lengths while searching and on
+// the flown lengths at the end: a plan whose flight breaks a range gives
+// way to the start). Deterministic: the same instance, start, seed and iteration
 // count give the same plan; a deadline or a stop flag can only end the
 // same sequence earlier.
 #pragma once
@@ -65,8 +67,11 @@ struct StartPlan {
 
 struct OptimiserResult {
   std::vector<Route> routes;  // one per vehicle (empty ones included), legs flown
-  double cost = 0.0;          // total flown length of `routes`
-  double start_cost = 0.0;    // the start plan's, flown the same way
+  /// Destinations of no start route that no vehicle can take within its
+  /// range (they stay out of every route).
+  std::vector<std::uint32_t> unassigned;
+  double cost = 0.0;        // total flown length of `routes`
+  double start_cost = 0.0;  // the start plan's, flown the same way
   std::uint64_t iterations = 0;
   bool improved = false;  // cost < start_cost
 };

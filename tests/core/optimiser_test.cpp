@@ -106,7 +106,9 @@ TEST_CASE("optimiser: the same seed and iterations give the same plan", "[optimi
 TEST_CASE("optimiser: ranges are never exceeded", "[optimiser]") {
   std::mt19937_64 rng(71);
   for (int trial = 0; trial < 20; ++trial) {
-    Case c = random_case(rng, 60, 3, 0.0, trial % 2 == 0);
+    // Straight and Dubins vehicles (whose flights are longer than the
+    // straight lengths the search judges ranges by).
+    Case c = random_case(rng, 60, 3, trial % 3 == 0 ? 40.0 : 0.0, trial % 2 == 0);
     // The start's own lengths as ranges: no route may get longer.
     const SearchInstance probe(c.vehicles, c.dests);
     for (std::size_t v = 0; v < 3; ++v)
