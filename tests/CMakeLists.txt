@@ -34,6 +34,7 @@ add_executable(uavroute_tests
   core/fleet_search_test.cpp
   core/optimiser_test.cpp
   core/best_search_test.cpp
+  core/dubins_moves_test.cpp
   incremental/forest_test.cpp
   incremental/mission_test.cpp
   server/service_test.cpp
