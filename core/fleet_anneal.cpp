@@ -42,11 +42,11 @@ bool polish_route(FleetPlan& plan, std::size_t r, const SearchBudget& budget, Se
   next.reserve(order.size());
   for (std::size_t i : order)
     next.push_back(stops[i]);
-  const double before = plan.length(r);
+  const std::vector<double> before = plan.lengths();
   std::vector<Node> old = stops;
   plan.set_route(r, std::move(next));
   const Objective& o = inst.objective();
-  if (o.allows(inst.vehicle(r), plan.length(r)) && o.delta(before, plan.length(r)) < 0.0) {
+  if (o.allows(inst.vehicle(r), plan.length(r)) && o.delta(before, r, plan.length(r)) < 0.0) {
     return true;
   }
   plan.set_route(r, std::move(old));

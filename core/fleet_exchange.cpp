@@ -53,8 +53,7 @@ bool FleetSearch::exchange(Node u) {
                              (plan_.prefix(a, j1) - plan_.prefix(a, i)) +
                              (plan_.length(b) - plan_.prefix(b, j2 + 1));
         if (!better(a, new_a, b, new_b)) continue;
-        const double predicted =
-            inst_.objective().delta(plan_.length(a), new_a, plan_.length(b), new_b);
+        const double predicted = inst_.objective().delta(plan_.lengths(), a, new_a, b, new_b);
         std::vector<Node> ra = piece(plan_, a, 1, i - 1), rb = piece(plan_, b, 1, s - 1);
         append(ra, piece(plan_, b, s, j2, a_rev < a_plain));
         append(rb, piece(plan_, a, i, j1, b_rev < b_plain));
@@ -113,8 +112,7 @@ bool FleetSearch::two_opt_star(Node u) {
         through(sb, a, i, ka, true, v) + (lb - plan_.prefix(b, j))};
     for (int k = 0; k < 4; ++k) {
       if (!better(a, new_a[k], b, new_b[k])) continue;
-      const double predicted =
-          inst_.objective().delta(plan_.length(a), new_a[k], plan_.length(b), new_b[k]);
+      const double predicted = inst_.objective().delta(plan_.lengths(), a, new_a[k], b, new_b[k]);
       std::vector<Node> ra, rb;
       switch (k) {
         case 0:
@@ -166,13 +164,14 @@ bool FleetSearch::two_opt(Node u) {
       const double delta = d(x, y) + d(xo, yo) - d(x, xo) - d(y, yo);
       const double new_a = plan_.length(a) + delta;
       if (!better(a, new_a)) continue;
+      const double predicted = inst_.objective().delta(plan_.lengths(), a, new_a);
       std::vector<Node> ra = plan_.stops(a);
       const std::size_t from = k == 0 ? lo : lo - 1,
                         to = k == 0 ? hi : hi - 1;  // 0-based [from, to)
       std::reverse(ra.begin() + static_cast<std::ptrdiff_t>(from),
                    ra.begin() + static_cast<std::ptrdiff_t>(to));
       plan_.set_route(a, std::move(ra));
-      notify(delta);
+      notify(predicted);
       for (const Node t : {x, y, xo, yo})
         enqueue(t);
       return true;

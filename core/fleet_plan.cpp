@@ -14,6 +14,7 @@ FleetPlan::FleetPlan(const SearchInstance& instance, const std::vector<std::vect
   route_of_.assign(n, kUnassigned);
   slot_of_.assign(n, 0);
   routes_.resize(m);
+  lengths_.assign(m, 0.0);
   for (std::size_t r = 0; r < m; ++r) {
     for (Node d : routes[r]) {
       if (d >= n) throw Error(Errc::out_of_range, "routes", "destination index out of range");
@@ -43,6 +44,7 @@ void FleetPlan::refresh(std::size_t r) {
     prev = d;
   }
   x.prefix.back() = x.prefix[x.stops.size()] + inst_->cost(prev, inst_->end_node(r));
+  lengths_[r] = x.prefix.back();
   x.shifted = 0;
   reslot(r, 0);
   total_ += x.prefix.back() - old;
@@ -76,6 +78,7 @@ void FleetPlan::rollback() {
   trial_ = false;
   for (auto& [r, route] : journal_) {
     routes_[r] = std::move(route);
+    lengths_[r] = routes_[r].prefix.back();
     reslot(r, 0);
     saved_[r] = 0;
   }
@@ -108,6 +111,7 @@ void FleetPlan::remove(Node d) {
   for (std::size_t j = s; j < x.prefix.size(); ++j)
     x.prefix[j] += delta;
   total_ += delta;
+  lengths_[r] = x.prefix.back();
   route_of_[d] = kUnassigned;
   unassigned_.push_back(d);
   if (++x.shifted > 64) {
@@ -132,6 +136,7 @@ void FleetPlan::insert(Node d, std::size_t r, std::size_t slot) {
   for (std::size_t j = slot + 1; j < x.prefix.size(); ++j)
     x.prefix[j] += delta;
   total_ += delta;
+  lengths_[r] = x.prefix.back();
   if (++x.shifted > 64) {
     refresh(r);
   } else {

@@ -29,9 +29,15 @@ class FleetPlan {
   std::size_t route_count() const { return routes_.size(); }
   const std::vector<Node>& stops(std::size_t r) const { return routes_[r].stops; }
   std::size_t size(std::size_t r) const { return routes_[r].stops.size(); }
-  double length(std::size_t r) const { return routes_[r].prefix.back(); }
-  /// The objective's value (the total length for ObjectiveKind::total).
-  double cost() const { return total_; }
+  double length(std::size_t r) const { return lengths_[r]; }
+  /// Every route's length, by vehicle (what the Objective judges).
+  const std::vector<double>& lengths() const { return lengths_; }
+  /// The objective's value (the total length for ObjectiveKind::total,
+  /// kept up to date with every change).
+  double cost() const {
+    return inst_->objective().kind() == ObjectiveKind::total ? total_
+                                                             : inst_->objective().value(lengths_);
+  }
 
   /// The node at slot i of route r (0: start, size + 1: end).
   Node at(std::size_t r, std::size_t slot) const {
@@ -82,6 +88,7 @@ class FleetPlan {
 
   const SearchInstance* inst_;
   std::vector<Route> routes_;
+  std::vector<double> lengths_;  // routes_[r].prefix.back(), by route
   std::vector<Node> route_of_;
   std::vector<std::uint32_t> slot_of_;
   std::vector<Node> unassigned_;

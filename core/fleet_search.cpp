@@ -30,12 +30,12 @@ void FleetSearch::touch(std::size_t r, std::size_t slot) {
 bool FleetSearch::better(std::size_t a, double new_a, std::size_t b, double new_b) const {
   const Objective& o = inst_.objective();
   return o.allows(inst_.vehicle(a), new_a) && o.allows(inst_.vehicle(b), new_b) &&
-         o.delta(plan_.length(a), new_a, plan_.length(b), new_b) < -eps_;
+         o.delta(plan_.lengths(), a, new_a, b, new_b) < -eps_;
 }
 
 bool FleetSearch::better(std::size_t a, double new_a) const {
   const Objective& o = inst_.objective();
-  return o.allows(inst_.vehicle(a), new_a) && o.delta(plan_.length(a), new_a) < -eps_;
+  return o.allows(inst_.vehicle(a), new_a) && o.delta(plan_.lengths(), a, new_a) < -eps_;
 }
 
 std::size_t FleetSearch::optimise(const SearchBudget& budget) {
@@ -106,7 +106,7 @@ bool FleetSearch::relocate_to(Node u, std::size_t len, std::size_t b, std::size_
     const double removal = d(p, f) + d(l, nx) - d(p, nx);
     const double new_a = plan_.length(a) - removal + std::min(plain, reversed) - d(x, y);
     if (!better(a, new_a)) return false;
-    const double predicted = new_a - plan_.length(a);
+    const double predicted = inst_.objective().delta(plan_.lengths(), a, new_a);
     const std::vector<Node> seg = segment();
     std::vector<Node> rest = plan_.stops(a);
     rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i - 1),
@@ -122,8 +122,7 @@ bool FleetSearch::relocate_to(Node u, std::size_t len, std::size_t b, std::size_
     const double new_b = plan_.prefix(b, q) + std::min(plain, reversed) + inner +
                          (plan_.length(b) - plan_.prefix(b, q + 1));
     if (!better(a, new_a, b, new_b)) return false;
-    const double predicted =
-        inst_.objective().delta(plan_.length(a), new_a, plan_.length(b), new_b);
+    const double predicted = inst_.objective().delta(plan_.lengths(), a, new_a, b, new_b);
     const std::vector<Node> seg = segment();
     std::vector<Node> ra = plan_.stops(a), rb = plan_.stops(b);
     ra.erase(ra.begin() + static_cast<std::ptrdiff_t>(i - 1),

@@ -75,7 +75,7 @@ RuinRecreate::Position RuinRecreate::best_position(const FleetPlan& plan, Node d
     const double add = inst_.cost(x, d) + inst_.cost(d, y) - inst_.cost(x, y);
     const double new_len = plan.length(r) + add;
     if (!o.allows(inst_.vehicle(r), new_len)) return;
-    const double delta = o.delta(plan.length(r), new_len);
+    const double delta = o.delta(plan.lengths(), r, new_len);
     if (delta < best_delta) {
       best_delta = delta;
       best = {static_cast<Node>(r), q + 1, delta};

@@ -36,15 +36,28 @@ struct SearchVehicle {
 enum class ObjectiveKind { total };
 
 /// The cost of a plan from its routes' lengths, and which routes are
-/// allowed. Moves call only these.
+/// allowed. Moves and insertions call only these, with the plan's current
+/// route lengths (one per vehicle) and the new lengths of the routes they
+/// change, so an objective that looks at every route (makespan: the
+/// longest time) plugs in here without touching them.
 class Objective {
  public:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
   explicit Objective(ObjectiveKind kind = ObjectiveKind::total) : kind_(kind) {}
   ObjectiveKind kind() const { return kind_; }
-  /// Cost change when two routes (a ≠ b, or b < 0 for one route) change
-  /// length from old to new.
-  double delta(double old_a, double new_a, double old_b = 0.0, double new_b = 0.0) const {
-    return (new_a - old_a) + (new_b - old_b);
+  /// The plan's cost for these route lengths.
+  double value(const std::vector<double>& lengths) const {
+    double s = 0.0;
+    for (double x : lengths)
+      s += x;
+    return s;
+  }
+  /// The change in cost when route a becomes new_a long (and route b,
+  /// unless kNone, new_b), the others staying as `lengths` has them.
+  double delta(const std::vector<double>& lengths, std::size_t a, double new_a,
+               std::size_t b = kNone, double new_b = 0.0) const {
+    return (new_a - lengths[a]) + (b == kNone ? 0.0 : new_b - lengths[b]);
   }
   /// Whether vehicle `v` may fly a route of `length`.
   bool allows(const SearchVehicle& v, double length) const { return length <= v.max_length; }
