@@ -20,18 +20,6 @@ Leg make_leg(std::size_t to, DubinsWord word, Length length, Angle heading) {
   return leg;
 }
 
-// The alternating algorithm's headings for an order: the outgoing edge's
-// at odd positions (1-based), the incoming edge's at even ones.
-std::vector<Angle> alternating(Point start, const std::vector<Point>& pts, Point end) {
-  std::vector<Angle> out(pts.size(), 0.0);
-  for (std::size_t k = 1; k <= pts.size(); ++k) {
-    const Point a = k % 2 == 1 ? pts[k - 1] : (k >= 2 ? pts[k - 2] : start);
-    const Point b = k % 2 == 1 ? (k < pts.size() ? pts[k] : end) : pts[k - 1];
-    out[k - 1] = a == b ? 0.0 : mod2pi(std::atan2(b.y - a.y, b.x - a.x));
-  }
-  return out;
-}
-
 }  // namespace
 
 Route fly_route(const SearchInstance& inst, std::size_t v, const std::vector<std::uint32_t>& stops,
@@ -57,7 +45,9 @@ Route fly_route(const SearchInstance& inst, std::size_t v, const std::vector<std
   return route;
 }
 
-Route plan_route(const SearchInstance& inst, std::size_t v, const std::vector<std::uint32_t>& stops,
+namespace {
+
+Route plan_order(const SearchInstance& inst, std::size_t v, const std::vector<std::uint32_t>& stops,
                  int k, const std::vector<Angle>& extra) {
   const SearchVehicle& veh = inst.vehicle(v);
   Route best = fly_route(inst, v, stops);
@@ -70,10 +60,10 @@ Route plan_route(const SearchInstance& inst, std::size_t v, const std::vector<st
   pts.reserve(stops.size());
   for (std::uint32_t d : stops)
     pts.push_back(inst.point(d));
-  const std::vector<Angle> alt = alternating(veh.start.point(), pts, veh.end);
-  std::vector<std::vector<Angle>> more(stops.size());
+  // The alternating algorithm's headings among the candidates (core's
+  // route_build.hpp), so never longer than flying them on this order.
+  std::vector<std::vector<Angle>> more = alternating_headings(veh.start.point(), pts, veh.end);
   for (std::size_t i = 0; i < stops.size(); ++i) {
-    more[i].push_back(alt[i]);
     if (extra.size() == stops.size()) more[i].push_back(mod2pi(extra[i]));
   }
   const HeadingPlan plan = plan_headings(veh.start, pts, veh.end, veh.turn_radius, k, more);
@@ -89,6 +79,22 @@ Route plan_route(const SearchInstance& inst, std::size_t v, const std::vector<st
     route.length += plan.legs[i].length();
   }
   return route;
+}
+
+}  // namespace
+
+Route plan_route(const SearchInstance& inst, std::size_t v, const std::vector<std::uint32_t>& stops,
+                 int k, const std::vector<Angle>& extra) {
+  Route best = plan_order(inst, v, stops, k, extra);
+  const SearchVehicle& veh = inst.vehicle(v);
+  // A closed route is as long the other way round with straight legs, not
+  // with Dubins legs (the start heading favours one direction): both fly.
+  if (veh.turn_radius > 0.0 && stops.size() >= 2 && veh.end == veh.start.point()) {
+    const std::vector<std::uint32_t> back(stops.rbegin(), stops.rend());
+    Route other = plan_order(inst, v, back, k, {});
+    if (other.length < best.length) best = std::move(other);
+  }
+  return best;
 }
 
 std::vector<Angle> arrival_headings(const Route& route) {

@@ -24,7 +24,9 @@ Route fly_route(const SearchInstance& instance, std::size_t v,
 /// The shortest flight of `stops` that uavroute plans for a fixed order:
 /// the better of algorithm S and the heading DP with k headings (plus the
 /// alternating algorithm's headings and `extra`, one per stop, if given).
-/// Never longer than fly_route with `extra` as headings.
+/// A closed route (home where the vehicle starts) is also flown the other
+/// way round, and the shorter kept (its sequence is then reversed). Never
+/// longer than fly_route with `extra` as headings.
 Route plan_route(const SearchInstance& instance, std::size_t v,
                  const std::vector<std::uint32_t>& stops, int k,
                  const std::vector<Angle>& extra = {});

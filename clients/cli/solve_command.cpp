@@ -32,8 +32,9 @@ constexpr const char* kDescription =
     "          \"max_uavs\"?}   (metres, radians; turn_radius 0: straight legs)\n"
     "\n"
     "Algorithms:\n"
-    "  best           (default) the best routes known: local search and heading DP on\n"
-    "                 top of Christofides (one UAV) or MVA (m UAVs), never worse\n"
+    "  best           (default) the best routes known: Lin-Kernighan-style search,\n"
+    "                 ruin and recreate, heading DP, from the chapter's routes and\n"
+    "                 never worse; runs --time-limit seconds (default 1)\n"
     "  double-tree    one UAV, tour within 2x optimal\n"
     "  christofides   one UAV, tour within 1.5x optimal\n"
     "  alternating    one Dubins UAV (RAP(1)), the alternating algorithm\n"
@@ -41,6 +42,10 @@ constexpr const char* kDescription =
     "  ct             at most max_uavs UAVs, each returning home, algorithm CT\n"
     "  cf             each UAV from its start to its own terminal, algorithm CF\n"
     "  sdtsp          one depot, fixed cost per UAV used, Rao's transformation\n"
+    "\n"
+    "best is the same run for the same --seed and --iterations; a time limit\n"
+    "can only end that run earlier (--time-limit 0 --iterations N: N iterations\n"
+    "whatever the machine's speed).\n"
     "\n"
     "--tsplib FILE reads a TSPLIB EUC_2D instance as one UAV at the first city\n"
     "(r = 0) and adds its TSPLIB length (rounded edges). Bad input prints\n"
@@ -76,6 +81,8 @@ CLI::Validator known_algorithm() {
 struct Options {
   std::string algorithm = "best";
   bool algorithm_given = false;
+  BestOptions best;
+  std::uint64_t iterations = 0;  // 0: no count (the time limit ends best)
   std::string in;
   std::string tsplib;
   std::string out;
@@ -125,7 +132,13 @@ void print_table(const Problem& problem, const nlohmann::json& out) {
 
 int run(const Options& o) {
   const Problem problem = read_problem(o);
-  const Solution solution = algorithms().at(o.algorithm)(problem);
+  BestOptions best = o.best;
+  if (o.iterations > 0) best.iterations = o.iterations;
+  if (best.time_limit == 0.0 && o.iterations == 0) {
+    throw InputError("--time-limit", "0 needs --iterations (best would never stop)");
+  }
+  const Solution solution =
+      o.algorithm == "best" ? solve_best(problem, best) : algorithms().at(o.algorithm)(problem);
   nlohmann::json out = protocol::solution_to_json(problem, solution);
   if (!o.tsplib.empty()) out["tsplib_length"] = tsplib_length(problem, solution);
   if (!o.out.empty()) write_text_file(o.out, "--out", out.dump(2) + "\n");
@@ -156,6 +169,17 @@ void add_solve_command(CLI::App& app, Context& ctx) {
                   "write the solution as JSON to FILE (stdout keeps the table unless --json)")
       ->type_name("FILE");
   cmd->add_flag("--json", o->json, "print the solution as JSON instead of the table");
+  cmd->add_option("--time-limit", o->best.time_limit,
+                  "best: seconds to search, its bound included (0: only --iterations)")
+      ->check(number_in(0.0, 86400.0))
+      ->type_name("SECONDS")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->best.seed, "best: the random seed")
+      ->check(whole_number(0, 1'000'000'000'000))
+      ->capture_default_str();
+  cmd->add_option("--iterations", o->iterations, "best: stop after N iterations")
+      ->check(whole_number(1, 1'000'000'000'000))
+      ->type_name("N");
   on_run(cmd, ctx, [o] { return run(*o); });
 }
 

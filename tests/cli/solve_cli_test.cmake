@@ -80,8 +80,11 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "error: --algorithm: unknown algorithm 'nop
 endif()
 expect_error("" "--in: empty")
 
-# Without -a the algorithm is best.
-execute_process(COMMAND ${CLI} solve -i ${DATA}/problem_small.json --json
+# Without -a the algorithm is best. Its runs below compare their costs, so
+# they search a fixed number of iterations (the same routes in every run;
+# a time limit alone could end two runs at different points).
+set(fixed --time-limit 0 --iterations 300)
+execute_process(COMMAND ${CLI} solve -i ${DATA}/problem_small.json --json ${fixed}
   OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 string(JSON name GET "${out}" algorithm)
 if(NOT rc EQUAL 0 OR NOT name STREQUAL "best")
@@ -92,7 +95,7 @@ set(best_json "${out}")
 # The table (the default view) shows what the JSON holds: the summary with
 # the cost's whole metres, one row per route with its UAV and its stops,
 # and the UAVs that stay idle.
-execute_process(COMMAND ${CLI} solve -i ${DATA}/problem_small.json
+execute_process(COMMAND ${CLI} solve -i ${DATA}/problem_small.json ${fixed}
   OUTPUT_VARIABLE table RESULT_VARIABLE rc)
 string(JSON cost GET "${best_json}" cost)
 string(REGEX MATCH "^[0-9]+" whole "${cost}")
@@ -118,8 +121,18 @@ if(NOT table MATCHES "length \\(m\\)  end " OR NOT table MATCHES " t[12] ")
   message(FATAL_ERROR "cf table without ends:\n${table}")
 endif()
 
+# best's budget: a time limit of 0 needs an iteration count; bad values named.
+foreach(args "--time-limit;0" "--time-limit;-1" "--time-limit;nan" "--iterations;0")
+  execute_process(COMMAND ${CLI} solve -i ${DATA}/problem_small.json ${args}
+    OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+  list(GET args 0 option)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "${option}")
+    message(FATAL_ERROR "${args}: rc=${rc} '${err}'")
+  endif()
+endforeach()
+
 # -o writes the JSON to a file and keeps the table on stdout.
-execute_process(COMMAND ${CLI} solve -i ${DATA}/problem_small.json -o ${WORK}/solution.json
+execute_process(COMMAND ${CLI} solve -i ${DATA}/problem_small.json -o ${WORK}/solution.json ${fixed}
   OUTPUT_VARIABLE table RESULT_VARIABLE rc)
 file(READ ${WORK}/solution.json written)
 string(JSON written_cost GET "${written}" cost)

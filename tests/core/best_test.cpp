@@ -23,7 +23,10 @@ TEST_CASE("routing: best is valid and never worse than the chapter's routes", "[
     Problem p = random_problem(rng, m, n, trial % 3);
     for (auto& u : p.uavs)
       u.turn_radius = trial % 5 == 0 ? 0.0 : rr(rng);
-    const Solution best = solve_best(p);
+    BestOptions o;
+    o.time_limit = 0.0;  // a fixed iteration count: the same routes in every run
+    o.iterations = 300;
+    const Solution best = solve_best(p, o);
     INFO("trial " << trial);
     check_valid(p, best);
     const Solution chapter = m == 1 ? solve_alternating(p) : solve_mva(p);
