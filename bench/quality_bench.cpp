@@ -60,6 +60,10 @@ void add_quality_bench(CLI::App& app, cli::Context& ctx) {
   cmd->add_option("--repeat", o->quality.repeat, "runs (seeds 1 .. R) at --time-limit")
       ->check(cli::whole_number(1, 100))
       ->capture_default_str();
+  cmd->add_option("--export", o->quality.export_dir,
+                  "write the fleet instances to DIR as text, for other solvers")
+      ->type_name("DIR")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--only", o->only, "one table: tsplib, fleet, dubins or live")
       ->check(CLI::IsMember({"tsplib", "fleet", "dubins", "live"}));
   cli::on_run(cmd, ctx, [o] { return run(*o); });

@@ -15,6 +15,7 @@ struct QualityOptions {
   double seconds = 1.0;        // best's time limit
   double long_seconds = 10.0;  // a longer run (0: none)
   int repeat = 3;              // runs (seeds 1 .. repeat) at `seconds`
+  std::string export_dir;      // fleet instances written here as text (empty: none)
 };
 
 /// One UAV at the first city of each TSPLIB instance, r = 0: best after

@@ -44,66 +44,97 @@ Problem fleet(std::size_t n, std::size_t m, bool one_base, std::uint64_t seed) {
 
 }  // namespace
 
+namespace {
+
+struct Run {
+  double cost, bound, seconds;
+};
+
+Run run_best(const Problem& p, double seconds, std::uint64_t seed) {
+  BestSearchOptions o;
+  o.time_limit = seconds;
+  o.seed = seed;
+  const auto t0 = Clock::now();
+  const Solution s = best_search(p, o);
+  return {s.cost, s.lower_bound, std::chrono::duration<double>(Clock::now() - t0).count()};
+}
+
+// The instance as plain text for other solvers: "W w", "bases m", m lines
+// "x y", "destinations n", n lines "x y" (bench/vroom_reference.py).
+void export_fleet(const std::string& dir, const Problem& p, double w) {
+  const std::string path = dir + "/fleet_" + std::to_string(p.destinations.size()) + "_" +
+                           std::to_string(p.uavs.size()) + ".txt";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) return;
+  std::fprintf(f, "W %.6f\nbases %zu\n", w, p.uavs.size());
+  for (const Uav& u : p.uavs)
+    std::fprintf(f, "%.6f %.6f\n", u.pose.x, u.pose.y);
+  std::fprintf(f, "destinations %zu\n", p.destinations.size());
+  for (const Destination& d : p.destinations)
+    std::fprintf(f, "%.6f %.6f\n", d.at.x, d.at.y);
+  std::fclose(f);
+}
+
+}  // namespace
+
 void fleet_quality_table(const QualityOptions& options) {
-  const double seconds = options.seconds, long_seconds = options.long_seconds;
   const int repeat = options.repeat;
   struct Row {
     std::size_t n, m;
     bool one_base;
     double long_s;
   };
-  const Row rows[] = {{100, 5, false, long_seconds},
-                      {200, 10, true, long_seconds},
-                      {1000, 20, false, long_seconds},
-                      {5000, 50, false, std::min(long_seconds, 5.0)}};
+  const double long_s = options.long_seconds;
+  const Row rows[] = {{100, 5, false, long_s},
+                      {200, 10, true, long_s},
+                      {1000, 20, false, long_s},
+                      {5000, 50, false, long_s > 0.0 ? 5.0 : 0.0}};
   std::printf("## Fleets (r = 0, each UAV returning home): best against the bounds\n\n");
   std::printf(
-      "W: the MVA forest weight. bound: the tightest certified lower bound best\n"
-      "reported in any run (the larger of W and the Lagrangian forest bound); `1 s\n"
-      "bound`: the weakest a %.0f s run reported. best after %.0f s: median of %d\n"
-      "seeds (min–max of best / bound); time and peak memory of the longer run.\n\n",
-      seconds, seconds, repeat);
+      "W: the MVA forest weight (the chapter's certified bound). bound: the certified\n"
+      "bound the same run reported (the larger of W and the Lagrangian forest bound,\n"
+      "computed within the run's budget). Each budget: median of %d seeds\n"
+      "(min–max); the 5,000-destination row's longer budget is 5 s.\n\n",
+      repeat);
   std::printf(
-      "| destinations | UAVs | bases | MVA | W | %.0f s bound | bound | best %.0f s | / W | "
-      "/ bound (spread) | longer run | best | / W | / bound | peak memory |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
-      seconds, seconds);
+      "| destinations | UAVs | bases | MVA | W | budget | bound | best | best / W (spread) | "
+      "best / bound (spread) | wall time | peak memory |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& row : rows) {
     const Problem p = fleet(row.n, row.m, row.one_base, 1000 + row.n);
     const Solution mva = solve_mva(p);
-    std::vector<double> costs;
-    double bound = mva.lower_bound, weakest = 1e300;
-    for (int k = 1; k <= repeat; ++k) {
-      BestSearchOptions o;
-      o.time_limit = seconds;
-      o.seed = static_cast<std::uint64_t>(k);
-      const Solution s = best_search(p, o);
-      costs.push_back(s.cost);
-      bound = std::max(bound, s.lower_bound);
-      weakest = std::min(weakest, s.lower_bound);
+    if (!options.export_dir.empty()) export_fleet(options.export_dir, p, mva.lower_bound);
+    for (const double budget : {options.seconds, row.long_s}) {
+      if (budget <= 0.0) continue;
+      std::vector<Run> runs;
+      for (int k = 1; k <= repeat; ++k)
+        runs.push_back(run_best(p, budget, static_cast<std::uint64_t>(k)));
+      std::vector<double> cost, per_w, per_bound, bound, secs;
+      for (const Run& r : runs) {
+        cost.push_back(r.cost), per_w.push_back(r.cost / mva.lower_bound);
+        per_bound.push_back(r.cost / r.bound), bound.push_back(r.bound);
+        secs.push_back(r.seconds);
+      }
+      const auto med = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+      };
+      const auto lo = [](const std::vector<double>& v) {
+        return *std::min_element(v.begin(), v.end());
+      };
+      const auto hi = [](const std::vector<double>& v) {
+        return *std::max_element(v.begin(), v.end());
+      };
+      std::printf(
+          "| %zu | %zu | %s | %.0f | %.0f | %.0f s | %.0f | %.0f | %.3f (%.3f–%.3f) | %.3f "
+          "(%.3f–%.3f) | %.2f s | %ld MiB |\n",
+          row.n, row.m, row.one_base ? "1" : std::to_string(row.m).c_str(), mva.cost,
+          mva.lower_bound, budget, med(bound), med(cost), med(per_w), lo(per_w), hi(per_w),
+          med(per_bound), lo(per_bound), hi(per_bound), med(secs), peak_rss_mib());
+      std::fflush(stdout);
     }
-    std::sort(costs.begin(), costs.end());
-    const double med = costs[costs.size() / 2];
-    double long_cost = 0.0, long_time = 0.0;
-    if (row.long_s > 0.0) {
-      BestSearchOptions o;
-      o.time_limit = row.long_s;
-      const auto t0 = Clock::now();
-      const Solution s = best_search(p, o);
-      long_time = std::chrono::duration<double>(Clock::now() - t0).count();
-      long_cost = s.cost;
-      bound = std::max(bound, s.lower_bound);
-    }
-    std::printf(
-        "| %zu | %zu | %s | %.0f | %.0f | %.0f | %.0f | %.0f | %.3f | %.3f (%.3f–%.3f) | "
-        "%.1f s | %.0f | %.3f | %.3f | %ld MiB |\n",
-        row.n, row.m, row.one_base ? "1" : std::to_string(row.m).c_str(), mva.cost, mva.lower_bound,
-        weakest, bound, med, med / mva.lower_bound, med / bound, costs.front() / bound,
-        costs.back() / bound, long_time, long_cost, long_cost / mva.lower_bound, long_cost / bound,
-        peak_rss_mib());
-    std::fflush(stdout);
   }
-  std::printf("\n");
+  std::printf("\n(peak memory: of the whole benchmark process so far)\n\n");
 }
 
 void dubins_quality_table(const QualityOptions& options) {
