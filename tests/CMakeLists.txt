@@ -32,6 +32,7 @@ add_executable(uavroute_tests
   core/tour_search_test.cpp
   core/bounds_test.cpp
   core/fleet_search_test.cpp
+  core/ruin_recreate_test.cpp
   core/optimiser_test.cpp
   core/best_search_test.cpp
   core/dubins_moves_test.cpp
