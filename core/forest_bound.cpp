@@ -1,6 +1,7 @@
 #include "core/forest_bound.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -254,6 +255,28 @@ class ForestGraph {
   mutable std::vector<std::uint32_t> from_, via_, heap_, where_;
 };
 
+// A deadline that cuts the schedule short leaves the ascent in its first
+// phase, far from converged; a shorter schedule that ends in time gives a
+// far better bound (5,000 destinations, 0.4 s: 0.2% below the full
+// schedule's against 4.9%; docs/benchmarks.md). One evaluation is timed and
+// the period set so that the schedule (about four periods with the stall
+// rule) fits the time left, never below 5. Only the bound depends on the
+// clock, never a route.
+void fit_period(const ForestGraph& graph, const std::vector<double>& pi0,
+                const SearchBudget& budget, AscentSchedule& schedule) {
+  const double left = budget.seconds_left();
+  if (!std::isfinite(left)) return;
+  std::vector<double> g(pi0.size(), 0.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  graph.evaluate(pi0, g);
+  const double each = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!(each > 0.0)) return;
+  const double affordable = left / each;
+  if (affordable < 4.0 * schedule.period) {
+    schedule.period = std::max(5, static_cast<int>(affordable / 4.0));
+  }
+}
+
 }  // namespace
 
 double forest_bound_at(const SearchInstance& inst, const std::vector<double>& pi) {
@@ -340,6 +363,8 @@ ForestBound forest_bound(const SearchInstance& inst, const SearchBudget& budget,
   // and a tenth at 4,461 (measured; docs/algorithms.md).
   schedule.period = options.period > 0 ? options.period : 50;
   schedule.max_iterations = options.max_iterations;
+  schedule.stall = options.stall;
+  if (options.period <= 0) fit_period(graph, pi0, budget, schedule);
   const AscentResult r = subgradient_ascent(
       pi0,
       [&](const std::vector<double>& pi, std::vector<double>& g) { return graph.evaluate(pi, g); },

@@ -30,9 +30,12 @@
 namespace uavroute {
 
 struct ForestBoundOptions {
-  std::size_t neighbours = 10;      // candidate edges per destination (plus Delaunay)
-  int max_iterations = 0;           // 0: the full schedule
-  int period = 0;                   // the ascent's initial period; 0: automatic
+  std::size_t neighbours = 10;  // candidate edges per destination (plus Delaunay)
+  int max_iterations = 0;       // 0: the full schedule
+  int period = 0;               // the ascent's initial period; 0: automatic
+  /// Stop when a period gains less than this fraction of the bound (the
+  /// ascent's tail; subgradient.hpp); 0: run the whole schedule.
+  double stall = 1e-5;
   std::size_t dense_limit = 20000;  // the complete-graph check's size limit (vertices)
   /// π from an earlier call, indexed by node (instance.nodes() entries;
   /// any other size is ignored), finite. A warm start reaches a good bound

@@ -36,6 +36,15 @@ class SearchBudget {
     return false;
   }
 
+  /// The same, reading the clock on every call: for loops whose steps take
+  /// milliseconds (the bound's ascent), where every 16th would overshoot.
+  bool expired_now() const {
+    if (expired_) return true;
+    if (stop_ != nullptr && stop_->load(std::memory_order_relaxed)) return expired_ = true;
+    if (timed_ && Clock::now() >= deadline_) return expired_ = true;
+    return false;
+  }
+
   /// Counts one iteration of the outer loop; false when none is left (or
   /// the budget expired).
   bool next_iteration() {
@@ -51,6 +60,13 @@ class SearchBudget {
     b.iterations_ = iterations;
     b.done_ = 0;
     return b;
+  }
+
+  /// Seconds until the deadline (≥ 0), or infinity without one.
+  double seconds_left() const {
+    if (!timed_) return std::numeric_limits<double>::infinity();
+    const double s = std::chrono::duration<double>(deadline_ - Clock::now()).count();
+    return s > 0.0 ? s : 0.0;
   }
 
   std::uint64_t iterations_done() const { return done_; }

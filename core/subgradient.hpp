@@ -27,6 +27,10 @@ struct AscentSchedule {
   int period = 100;        // the initial period
   int max_iterations = 0;  // 0: until the schedule ends
   double min_step = 0.0;   // stop once T falls below this
+  /// Stop once two periods in a row after the initial phase raised the
+  /// bound by less than this fraction of it (0: never). The schedule's tail of
+  /// ever smaller steps then adds almost nothing and costs most of its time.
+  double stall = 0.0;
 };
 
 /// `evaluate(pi, g)` returns w(π) and sets g to the subgradient (degree −
@@ -56,11 +60,14 @@ AscentResult subgradient_ascent(std::vector<double> pi, Evaluate&& evaluate,
   last = g;
   double best_norm = norm2;
   bool initial = true;
+  int stalled = 0;  // periods in a row that gained less than `stall`
   double t = schedule.step;
   int period = std::max(1, schedule.period);
   for (; period > 0 && t > schedule.min_step && norm2 != 0.0; period /= 2, t /= 2) {
+    const double period_start = out.bound;
+    const bool was_initial = initial;
     for (int p = 1; p <= period && norm2 != 0.0; ++p) {
-      if (budget.expired() ||
+      if (budget.expired_now() ||
           (schedule.max_iterations > 0 && out.iterations >= schedule.max_iterations)) {
         return out;
       }
@@ -83,6 +90,12 @@ AscentResult subgradient_ascent(std::vector<double> pi, Evaluate&& evaluate,
         p = 0;
         t *= 0.75;
       }
+    }
+    if (schedule.stall > 0.0 && !was_initial && !initial &&
+        out.bound - period_start <= schedule.stall * std::abs(out.bound)) {
+      if (++stalled == 2) return out;
+    } else {
+      stalled = 0;
     }
   }
   return out;

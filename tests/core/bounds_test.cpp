@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -69,6 +70,11 @@ TEST_CASE("forest bound: at most the exact optimum of small fleets", "[bounds][o
     const ForestBound b = forest_bound(inst, SearchBudget());
     INFO("trial " << trial << " n " << n << " m " << m);
     REQUIRE(b.bound <= opt + 1e-9 * std::max(1.0, opt));
+    // With a deadline (the ascent's schedule shortened to fit it, or cut
+    // short) the bound stays certified.
+    const ForestBound quick =
+        forest_bound(inst, SearchBudget(1e-4, std::numeric_limits<std::uint64_t>::max(), nullptr));
+    REQUIRE(quick.bound <= opt + 1e-9 * std::max(1.0, opt));
     // Any π gives a valid bound, not only the ascent's.
     std::vector<double> pi(inst.nodes());
     for (double& x : pi)
