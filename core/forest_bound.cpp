@@ -257,8 +257,9 @@ class ForestGraph {
 
 // A deadline that cuts the schedule short leaves the ascent in its first
 // phase, far from converged; a shorter schedule that ends in time gives a
-// far better bound (5,000 destinations, 0.4 s: 0.2% below the full
-// schedule's against 4.9%; docs/benchmarks.md). One evaluation is timed and
+// better bound (5,000 destinations, 0.2 s: 0.2–4.9% below the full
+// schedule's by the CPU share, against 4.9% in every run; docs/algorithms.md).
+// One evaluation is timed and
 // the period set so that the schedule (about four periods with the stall
 // rule) fits the time left, never below 5. Only the bound depends on the
 // clock, never a route.
