@@ -34,6 +34,9 @@ find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+# libpqxx (Debian libpqxx-dev, 6.4 on Debian 12) ships a pkg-config file only.
+pkg_check_modules(libpqxx REQUIRED IMPORTED_TARGET libpqxx>=6.4)
 
 # LEMON's Debian config sets variables only; wrap them in an imported target.
 if(NOT TARGET lemon::lemon)

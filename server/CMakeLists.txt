@@ -15,17 +15,22 @@ add_library(uavroute_server STATIC
   store/sqlite_store.cpp
   store/json_log_migration.cpp
   store/salvage.cpp
+  store/pg_schema.cpp
+  store/pg_store.cpp
+  store/pg_leases.cpp
+  store/open_store.cpp
   service.cpp
   service_queries.cpp
   service_changes.cpp
   service_restore.cpp
+  service_ownership.cpp
   request_handler.cpp
 )
 target_include_directories(uavroute_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavroute_server
   PUBLIC uavroute_protocol uavroute_incremental uavroute_metrics nlohmann_json::nlohmann_json
     SQLiteCpp spdlog::spdlog
-  PRIVATE uavroute_warnings)
+  PRIVATE PkgConfig::libpqxx uavroute_warnings)
 
 # The network side: sessions, the listener and its limits, tokens, TLS, the
 # metrics endpoint, the command line; testable piece by piece.

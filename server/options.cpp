@@ -4,6 +4,8 @@
 #include <chrono>
 #include <map>
 
+#include "server/store/open_store.hpp"
+
 namespace uavroute::server {
 
 namespace {
@@ -100,8 +102,30 @@ void add_network_options(CLI::App& app, NetworkOptions& o) {
 
 void add_storage_options(CLI::App& app, StorageOptions& o) {
   const std::string group = "Storage";
-  app.add_option("--data", o.data, "Directory of the durable store")
-      ->type_name("DIR")
+  auto* data = app.add_option("--data", o.data, "Directory of the durable store")
+                   ->type_name("DIR")
+                   ->capture_default_str()
+                   ->group(group);
+  app.add_option("--store", o.store,
+                 "The store: sqlite:DIR (the same as --data DIR, the default) or a PostgreSQL "
+                 "URI postgresql://USER@HOST:PORT/DB shared by several servers "
+                 "(docs/deployment.md)")
+      ->type_name("URL")
+      ->check([](const std::string& url) { return check_store_url(url); })
+      ->excludes(data)
+      ->group(group);
+  app.add_option("--advertise", o.advertise,
+                 "With a shared store: the HOST:PORT clients reach this server at, given to "
+                 "them when a mission they ask for is held here (default: the --listen address)")
+      ->type_name("HOST:PORT")
+      ->group(group);
+  add_duration(app, "--lease", o.lease,
+               "With a shared store: how long a mission stays this server's without renewal "
+               "(failover time against false takeovers, docs/deployment.md)",
+               group);
+  app.add_option("--store-connections", o.store_connections,
+                 "With a shared store: database connections for requests")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
       ->capture_default_str()
       ->group(group);
   app.add_flag_callback(

@@ -2,6 +2,7 @@
 // process. `uavrouted --help` prints every option with its default.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <string>
 
@@ -27,6 +28,16 @@ struct StorageOptions {
   std::string data = "./uavroute-data";
   bool fsync = true;
   bool salvage = false;  // recover a damaged store, report, exit
+  // --store URL: sqlite:DIR (empty: sqlite:--data) or postgresql://...
+  std::string store;
+  // With a shared store (docs/deployment.md): the address clients reach this
+  // server at (empty: the listening address), the lease, connections.
+  std::string advertise;
+  std::chrono::milliseconds lease{2000};
+  std::size_t store_connections = 4;
+
+  /// The store's URL: --store, else sqlite:--data.
+  std::string url() const { return store.empty() ? "sqlite:" + data : store; }
 };
 
 struct Options {

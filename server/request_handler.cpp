@@ -32,6 +32,13 @@ std::variant<json, ProtocolError> run(Service& service, const std::string& metho
     return e;
   } catch (const Error& e) {
     return from_core(e);
+  } catch (const MissionMoved& e) {
+    // Held by another server (docs/deployment.md); no holder left: deleted there.
+    if (e.owner().empty()) return ProtocolError(kUnknownMission, "mission", e.what());
+    return ProtocolError(kMissionMoved, "mission", printable(e.what(), 300),
+                         {{"owner", e.owner()}, {"retry_ms", e.retry_ms()}});
+  } catch (const MissionNameTaken& e) {
+    return ProtocolError(kMissionExists, "mission", e.what());
   } catch (const StoreFailure& e) {
     return ProtocolError(kStorageFailure, "", printable(e.what(), 300));
   } catch (const std::bad_alloc&) {

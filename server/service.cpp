@@ -43,12 +43,16 @@ std::string Service::mission_param(const json& params) const {
 }
 
 Service::EntryPtr Service::find_entry(const std::string& name) {
-  std::lock_guard<std::mutex> g(registry_lock_);
-  const auto it = missions_.find(name);
-  if (it == missions_.end()) {
-    throw ProtocolError(kUnknownMission, "mission", "no mission '" + name + "'");
+  EntryPtr e;
+  {
+    std::lock_guard<std::mutex> g(registry_lock_);
+    const auto it = missions_.find(name);
+    if (it != missions_.end()) e = it->second;
   }
-  return it->second;
+  // Unknown here: a shared store may have it. Lost here: claimed again,
+  // unless another server holds it now.
+  if (!e || !still_held(e)) return claim_entry(name);
+  return e;
 }
 
 void Service::check_live(const Entry& e, const std::string& name) const {

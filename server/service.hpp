@@ -91,6 +91,12 @@ class Service {
   /// busy missions are skipped.
   void improve_idle(double idle_ms, double budget_ms);
 
+  /// With a store shared by several servers: drop the missions the store
+  /// reports taken over by another server, telling their subscribers where
+  /// they went (`mission.moved`). Call once after open_store(); stop with
+  /// store->on_lost({}) before the service goes.
+  void follow_ownership();
+
   /// Forget a subscriber everywhere (its connection closed).
   void forget(const Subscriber* subscriber);
 
@@ -133,6 +139,11 @@ class Service {
   void maybe_compact(Entry& e, const std::string& name);
   void notify(Entry& e, const std::string& name, const ChangeResult& change);
   RestoreReport restore_one(const std::string& name, const EntryPtr& e);
+  // Ownership in a shared store (service_ownership.cpp): a mission this
+  // server does not have is claimed and restored, one it lost is dropped.
+  EntryPtr claim_entry(const std::string& name);
+  bool still_held(const EntryPtr& e);
+  void drop_lost(MissionKey key, const std::string& owner);
 
   // Counts behind the missions and destinations gauges; shared with the
   // gauges' callbacks, which may outlive a service in tests.

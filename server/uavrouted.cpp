@@ -10,8 +10,8 @@
 #include "server/net_server.hpp"
 #include "server/options.hpp"
 #include "server/service.hpp"
+#include "server/store/open_store.hpp"
 #include "server/store/salvage.hpp"
-#include "server/store/sqlite_store.hpp"
 
 namespace asio = boost::asio;
 using namespace uavroute::server;
@@ -91,9 +91,24 @@ int run(const Options& opt) {
   // The network first: a bad address, a busy port, a missing token or a bad
   // certificate stop the start before the store is touched.
   NetServer net(opt.net, opt.threads);
-  SqliteStore store(opt.storage.data, opt.storage.fsync);
-  Service service(&store);
+  StoreConfig sc;
+  sc.url = opt.storage.url();
+  sc.fsync = opt.storage.fsync;
+  sc.address = opt.storage.advertise.empty() ? net.address() : opt.storage.advertise;
+  sc.id = sc.address;  // two live servers never share an address
+  if (is_postgresql(sc.url) &&
+      (sc.address.rfind("0.0.0.0:", 0) == 0 || sc.address.rfind("[::]:", 0) == 0)) {
+    throw std::runtime_error(
+        "with a shared store, --advertise HOST:PORT must say where clients "
+        "reach this server (it listens on " +
+        sc.address + ")");
+  }
+  sc.lease = opt.storage.lease;
+  sc.connections = opt.storage.store_connections;
+  const std::unique_ptr<Store> store = open_store(sc);
+  Service service(store.get());
   service.open_store();
+  service.follow_ownership();
   std::printf("listening on %s\n", net.address().c_str());
   if (const auto m = net.metrics_address())
     std::printf("metrics on http://%s/metrics\n", m->c_str());
@@ -115,6 +130,7 @@ int run(const Options& opt) {
     ::_exit(0);
   }
   net.workers().join();
+  store->on_lost({});
   spdlog::info("store closed; bye");
   return 0;
 }
@@ -126,15 +142,26 @@ int main(int argc, char** argv) {
   auto logger = spdlog::stderr_color_mt("uavrouted");
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::from_str(opt.log_level));
-  if (opt.storage.salvage) return salvage(opt.storage.data);
+  if (opt.storage.salvage) {
+    const auto dir = sqlite_dir(opt.storage.url());
+    if (!dir) {
+      spdlog::critical(
+          "--salvage recovers a SQLite store; a PostgreSQL one is restored from "
+          "its backups (docs/deployment.md)");
+      return 2;
+    }
+    return salvage(*dir);
+  }
   try {
     return run(opt);
   } catch (const StoreDamaged& e) {
     spdlog::critical("the store is damaged: {}", e.what());
-    spdlog::critical(
-        "nothing was loaded; 'uavrouted --salvage --data {}' keeps every intact "
-        "mission (docs/operations.md)",
-        opt.storage.data);
+    if (const auto dir = sqlite_dir(opt.storage.url())) {
+      spdlog::critical(
+          "nothing was loaded; 'uavrouted --salvage --data {}' keeps every intact "
+          "mission (docs/operations.md)",
+          *dir);
+    }
     return 1;
   } catch (const std::exception& e) {
     spdlog::critical("{}", e.what());

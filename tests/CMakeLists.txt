@@ -42,6 +42,7 @@ add_executable(uavroute_tests
   server/protocol_examples_test.cpp
   server/hardening_test.cpp
   server/store_test.cpp
+  server/store_contract.cpp
   server/metrics_test.cpp
   server/net_units_test.cpp
 )
@@ -105,3 +106,28 @@ add_test(NAME python.client COMMAND ${UAVROUTE_PYTHON}
 if(UAVROUTE_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# The PostgreSQL store and several servers on one database: a real
+# PostgreSQL started for the run in a temporary directory (the `pg` fixture).
+add_executable(uavroute_pg_tests test_main.cpp server/pg_store_test.cpp server/pg_lease_test.cpp
+  server/pg_failover_test.cpp server/store_contract.cpp server/pg_cluster.cpp)
+target_include_directories(uavroute_pg_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavroute_pg_tests PRIVATE uavroute_server uavroute_client
+  PkgConfig::libpqxx Catch2::Catch2 uavroute_warnings)
+target_compile_definitions(uavroute_pg_tests PRIVATE UAVROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  UAVROUTED_BIN="$<TARGET_FILE:uavrouted>")
+add_dependencies(uavroute_pg_tests uavrouted)
+set(UAVROUTE_PG_STATE ${CMAKE_CURRENT_BINARY_DIR}/pg-cluster.state)
+add_test(NAME pg.start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/server/pg_fixture.sh start
+  ${UAVROUTE_PG_STATE})
+add_test(NAME pg.stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/server/pg_fixture.sh stop
+  ${UAVROUTE_PG_STATE})
+set_tests_properties(pg.start PROPERTIES FIXTURES_SETUP pg)
+set_tests_properties(pg.stop PROPERTIES FIXTURES_CLEANUP pg)
+catch_discover_tests(uavroute_pg_tests TEST_PREFIX "pg/" PROPERTIES FIXTURES_REQUIRED pg
+  ENVIRONMENT "UAVROUTE_TEST_PG_STATE=${UAVROUTE_PG_STATE}")
+add_test(NAME pg.python_failover COMMAND ${UAVROUTE_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/server/python_failover_test.py $<TARGET_FILE:uavrouted>
+  ${PROJECT_SOURCE_DIR}/clients/python)
+set_tests_properties(pg.python_failover PROPERTIES FIXTURES_REQUIRED pg
+  ENVIRONMENT "UAVROUTE_TEST_PG_STATE=${UAVROUTE_PG_STATE}")

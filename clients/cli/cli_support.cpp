@@ -200,15 +200,23 @@ CLI::Validator whole_number(long long lo, long long hi) {
 
 CLI::Validator host_port() {
   return CLI::Validator(
-      [](std::string& s) -> std::string {
-        const auto colon = s.rfind(':');
-        if (colon == std::string::npos || colon == 0) return "expected HOST:PORT, got '" + s + "'";
-        const std::string port = s.substr(colon + 1);
-        long long p = 0;
-        const auto res = std::from_chars(port.data(), port.data() + port.size(), p);
-        if (res.ec != std::errc() || res.ptr != port.data() + port.size() || p < 1 || p > 65535)
-          return "port must be a whole number from 1 to 65535, got '" + port + "'";
-        return "";
+      [](std::string& list) -> std::string {
+        // One address, or several servers on one store: "a:7878,b:7878".
+        for (std::size_t start = 0;;) {
+          const std::size_t comma = list.find(',', start);
+          const std::string s =
+              list.substr(start, comma == std::string::npos ? comma : comma - start);
+          const auto colon = s.rfind(':');
+          if (colon == std::string::npos || colon == 0)
+            return "expected HOST:PORT, got '" + s + "'";
+          const std::string port = s.substr(colon + 1);
+          long long p = 0;
+          const auto res = std::from_chars(port.data(), port.data() + port.size(), p);
+          if (res.ec != std::errc() || res.ptr != port.data() + port.size() || p < 1 || p > 65535)
+            return "port must be a whole number from 1 to 65535, got '" + port + "'";
+          if (comma == std::string::npos) return "";
+          start = comma + 1;
+        }
       },
       "", "host:port");
 }
@@ -273,7 +281,8 @@ bool stdin_is_terminal() {
 void add_online_footer(CLI::App* command) {
   command->footer(
       "The server is --server HOST:PORT (before or after the command), else\n"
-      "$UAVROUTE_SERVER, else 127.0.0.1:7878.\n"
+      "$UAVROUTE_SERVER, else 127.0.0.1:7878; a list HOST:PORT,HOST:PORT names\n"
+      "servers sharing a store, tried in turn.\n"
       "Exit status: 0 done, 1 refused by the server or the server unreachable,\n"
       "2 bad input ('error: FIELD: reason').");
 }

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   use_summary_formatter(app);
   app.set_version_flag("-V,--version", std::string("uavroute ") + UAVROUTE_VERSION);
   app.add_option("--server", ctx.server,
-                 "the uavrouted to talk to (online commands); before or after the command")
+                 "the uavrouted to talk to (online commands), or a list A:P,B:P of servers "
+                 "sharing a store; before or after the command")
       ->envname("UAVROUTE_SERVER")
       ->check(host_port())
       ->type_name("HOST:PORT")

@@ -1,5 +1,6 @@
 #include "clients/cli/online_support.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
@@ -16,6 +17,10 @@ client::ClientOptions client_options(const Context& ctx) {
   } else if (const char* t = std::getenv("UAVROUTE_TOKEN"); t && *t) {
     o.token = std::string(t);
   }
+  // Several servers on one store: a call follows its mission's server and
+  // fails over to the next while the owner's lease runs out
+  // (docs/deployment.md).
+  if (ctx.server.find(',') != std::string::npos) o.failover = std::chrono::seconds(10);
   if (ctx.tls || !ctx.tls_ca.empty()) {
     o.tls = client::TlsOptions{};
     o.tls->ca_file = ctx.tls_ca;

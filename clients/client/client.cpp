@@ -42,14 +42,36 @@ std::string read_token_file(const std::string& path) {
   throw std::runtime_error("token file " + path + ": no token in it");
 }
 
-Client::Client(const std::string& address, ClientOptions options) : socket_(io_) {
+std::vector<std::string> split_servers(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = list.find(',', start);
+    std::string one = list.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (one.empty()) throw std::runtime_error("server: an empty address in '" + list + "'");
+    out.push_back(std::move(one));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+Client::Client(const std::string& address, ClientOptions options)
+    : socket_(io_), options_(std::move(options)), servers_(split_servers(address)) {
+  open_any(0);
+}
+
+void Client::open(std::size_t index) {
+  close_connection();
+  current_ = index;
+  const std::string& address = servers_[index];
   const auto [host, port] = split_address(address);
   try {
-    connect(host, port, options);
+    connect(host, port, options_);
   } catch (const boost::system::system_error& e) {
     throw std::runtime_error("server: " + address + ": " + e.what());
   }
-  if (options.token) call("session.auth", {{"token", *options.token}});
+  connected_ = true;
+  if (options_.token) call_once("session.auth", {{"token", *options_.token}}, failover_enabled());
 }
 
 Client::~Client() = default;
@@ -159,10 +181,10 @@ json Client::wait_response(const json& id) {
   }
 }
 
-json Client::call(const std::string& method, const json& params) {
+json Client::call_once(const std::string& method, const json& params, bool timed) {
   const json id = next_id_++;
   send(json{{"jsonrpc", "2.0"}, {"id", id}, {"method", method}, {"params", params}}.dump());
-  const json r = wait_response(id);
+  const json r = timed ? wait_response_within(id, options_.request_timeout) : wait_response(id);
   if (r.contains("error")) {
     const json& e = r["error"];
     throw RpcError(e.value("code", 0), e.value("message", std::string("error")),
@@ -195,6 +217,11 @@ std::vector<json> Client::batch(const std::vector<std::pair<std::string, json>>&
 }
 
 std::optional<json> Client::next_notification(std::chrono::milliseconds timeout) {
+  if (failover_enabled()) return next_notification_failover(timeout);
+  return next_notification_here(timeout);
+}
+
+std::optional<json> Client::next_notification_here(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     if (!notifications_.empty()) {

@@ -49,7 +49,17 @@ struct ClientOptions {
   std::optional<std::string> token;
   /// Speak TLS.
   std::optional<TlsOptions> tls;
+  /// Failover across the listed servers (docs/deployment.md): how long one
+  /// call keeps trying (the servers in turn, the owner a "moved" error
+  /// names, a mission being restored) before it gives up; 0: never.
+  std::chrono::milliseconds failover{0};
+  /// With failover: how long one request waits for its answer before its
+  /// server is taken for dead (a paused server accepts and never answers).
+  std::chrono::milliseconds request_timeout{5000};
 };
+
+/// "a:7878,b:7878" → {"a:7878", "b:7878"}; std::runtime_error for an empty one.
+std::vector<std::string> split_servers(const std::string& list);
 
 /// The first token of a token file (one a line, '#' comments and blank
 /// lines skipped); throws std::runtime_error naming the file.
@@ -59,27 +69,53 @@ class Client {
  public:
   /// Connects to "HOST:PORT" (or "[IPV6]:PORT"), with TLS and session.auth
   /// when the options ask; throws std::runtime_error when it cannot
-  /// (RpcError when the server refuses the token).
+  /// (RpcError when the server refuses the token). A list "a:7878,b:7878"
+  /// names several servers sharing a store: the first that answers is used.
   explicit Client(const std::string& address, ClientOptions options = {});
   ~Client();
 
-  /// One call: the result, or RpcError.
+  /// One call: the result, or RpcError. A "moved" error (-32014) is
+  /// followed to the mission's server. With failover, a call whose server
+  /// dies or stops answering is sent again to the next one (its outcome was
+  /// unknown: a repeated add may answer "duplicate id"), until
+  /// options.failover has passed; subscriptions are renewed on the new
+  /// server, each announced by a `session.resumed` notification
+  /// {mission, version, server} (read the routes if the version is newer
+  /// than the last one seen).
   json call(const std::string& method, const json& params = json::object());
+  /// The server this client is connected to now.
+  const std::string& server() const { return servers_[current_]; }
+  /// Calls sent again to another server, since the start.
+  std::size_t failovers() const { return failovers_; }
   /// A batch: one response object per call, in order (each has "result" or
   /// "error").
   std::vector<json> batch(const std::vector<std::pair<std::string, json>>& calls);
-  /// The next notification (waiting up to `timeout`), or nullopt.
+  /// The next notification (waiting up to `timeout`), or nullopt. With
+  /// failover, a server lost meanwhile (or a `mission.moved` notification)
+  /// moves the subscriptions to the next one.
   std::optional<json> next_notification(std::chrono::milliseconds timeout);
   /// Sends a raw line and returns the next raw line (for tests).
   std::string raw(const std::string& line);
 
  private:
   void connect(const std::string& host, const std::string& port, const ClientOptions& options);
+  // Failover (failover.cpp).
+  void open(std::size_t index);  // connects to servers_[index] and authenticates
+  void open_any(std::size_t first);
+  void close_connection();
+  json call_once(const std::string& method, const json& params, bool timed);
+  void resubscribe();
+  std::optional<json> next_notification_here(std::chrono::milliseconds timeout);
+  std::optional<json> next_notification_failover(std::chrono::milliseconds timeout);
+  void note_subscription(const std::string& method, const json& params);
+  std::size_t index_of(const std::string& address);
+  bool failover_enabled() const { return options_.failover.count() > 0; }
   void send(const std::string& line);
   std::string read_line();  // blocking
   std::optional<std::string> read_line_within(std::chrono::milliseconds timeout);
   bool line_buffered() const;
   json wait_response(const json& id);
+  json wait_response_within(const json& id, std::chrono::milliseconds timeout);
 
   boost::asio::io_context io_;
   boost::asio::ip::tcp::socket socket_;
@@ -88,6 +124,12 @@ class Client {
   boost::asio::streambuf buffer_;
   std::deque<json> notifications_;
   long next_id_ = 1;
+  ClientOptions options_;
+  std::vector<std::string> servers_;
+  std::size_t current_ = 0;
+  bool connected_ = false;
+  std::size_t failovers_ = 0;
+  std::vector<std::string> subscribed_;
 };
 
 }  // namespace uavroute::client

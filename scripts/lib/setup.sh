@@ -29,6 +29,8 @@ UAVROUTE_PACKAGES=(
   libcli11-dev
   clang
   libclang-rt-14-dev
+  libpqxx-dev
+  postgresql
 )
 
 uavroute_missing_packages() {

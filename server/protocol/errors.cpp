@@ -34,6 +34,8 @@ const char* code_name(int code) {
       return "mission_unavailable";
     case kOverloaded:
       return "overloaded";
+    case kMissionMoved:
+      return "mission_moved";
     case kUnauthorized:
       return "unauthorized";
     default:
@@ -62,7 +64,8 @@ ProtocolError from_core(const Error& e) {
 
 nlohmann::json error_to_json(const ProtocolError& e) {
   nlohmann::json out = {{"code", e.code()}, {"message", e.what()}};
-  nlohmann::json data = {{"reason", e.reason()}};
+  nlohmann::json data = e.details().is_object() ? e.details() : nlohmann::json::object();
+  data["reason"] = e.reason();
   if (!e.field().empty()) data["field"] = e.field();
   out["data"] = std::move(data);
   return out;
@@ -74,15 +77,19 @@ ProtocolError error_from_json(const nlohmann::json& error) {
                        ? error["code"].get<int>()
                        : kInternalError;
   std::string field, reason;
+  nlohmann::json details;
   if (error.contains("data") && error["data"].is_object()) {
     const auto& d = error["data"];
     if (d.contains("field") && d["field"].is_string()) field = d["field"].get<std::string>();
     if (d.contains("reason") && d["reason"].is_string()) reason = d["reason"].get<std::string>();
+    for (const auto& [k, v] : d.items()) {
+      if (k != "field" && k != "reason") details[k] = v;
+    }
   }
   if (reason.empty() && error.contains("message") && error["message"].is_string()) {
     reason = error["message"].get<std::string>();
   }
-  return ProtocolError(code, std::move(field), std::move(reason));
+  return ProtocolError(code, std::move(field), std::move(reason), std::move(details));
 }
 
 }  // namespace uavroute::protocol

@@ -4,8 +4,9 @@
 // An error carries a code, the field at fault as a path into the request's
 // params ("destinations[3].x"; empty when no field is to blame) and a
 // reason; on the wire it is {"code", "message": "field: reason",
-// "data": {"field", "reason"}}. Nothing ever parses a message to find out
-// what went wrong.
+// "data": {"field", "reason"}}, and a few errors carry more in data (the
+// moved error: "owner", "retry_ms"). Nothing ever parses a message to find
+// out what went wrong.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -32,6 +33,7 @@ enum Code : int {
   kMissionRestoring = -32011,
   kMissionUnavailable = -32012,
   kOverloaded = -32013,
+  kMissionMoved = -32014,
   kUnauthorized = -32020,
 };
 
@@ -45,14 +47,22 @@ class ProtocolError : public std::runtime_error {
         code_(code),
         field_(std::move(field)),
         reason_(std::move(reason)) {}
+  /// With members of its own in the error's data (besides field and reason).
+  ProtocolError(int code, std::string field, std::string reason, nlohmann::json details)
+      : ProtocolError(code, std::move(field), std::move(reason)) {
+    details_ = std::move(details);
+  }
   int code() const { return code_; }
   const std::string& field() const { return field_; }
   const std::string& reason() const { return reason_; }
+  /// The data's other members (an object, or null).
+  const nlohmann::json& details() const { return details_; }
 
  private:
   int code_;
   std::string field_;
   std::string reason_;
+  nlohmann::json details_;
 };
 
 /// The wire code of a core or engine error.

@@ -8,10 +8,13 @@
 // throw StoreDamaged naming the mission and the row: a damaged mission is
 // refused, never half-loaded.
 //
-// Implementations: SqliteStore (the default, one file per data directory).
+// Implementations: SqliteStore (the default, one file per data directory)
+// and PgStore (PostgreSQL, shared by several servers: each mission is held
+// by one of them at a time under a lease; docs/deployment.md).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -36,6 +39,27 @@ class StoreFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+/// The mission is held by another server (its lease in a shared store), or
+/// this server's lease on it has been taken over: nothing was written.
+class MissionMoved : public StoreFailure {
+ public:
+  MissionMoved(const std::string& what, std::string owner, std::uint64_t retry_ms)
+      : StoreFailure(what), owner_(std::move(owner)), retry_ms_(retry_ms) {}
+  /// The address clients reach the holder at ("HOST:PORT"; empty: none yet).
+  const std::string& owner() const { return owner_; }
+  /// When the holder's lease runs out unless renewed (a hint for retries).
+  std::uint64_t retry_ms() const { return retry_ms_; }
+
+ private:
+  std::string owner_;
+  std::uint64_t retry_ms_;
+};
+/// create() of a name another server's mission already has.
+class MissionNameTaken : public StoreFailure {
+ public:
+  using StoreFailure::StoreFailure;
+};
+
 
 struct StoredCommand {
   std::uint64_t seq = 0;
@@ -60,7 +84,9 @@ struct MissionEntry {
 class Store {
  public:
   virtual ~Store() = default;
-  /// Every mission's key and name (reads nothing else).
+  /// Every mission's key and name (reads nothing else). A shared store
+  /// lists the missions this server holds: when it opens, it claims those
+  /// no live server holds.
   virtual std::vector<MissionEntry> missions() = 0;
   /// Everything needed to rebuild one mission. Throws StoreDamaged.
   virtual StoredMission load(MissionKey key) = 0;
@@ -78,6 +104,21 @@ class Store {
   virtual void remove(MissionKey key) = 0;
   /// Records appended since the mission's last snapshot (to decide when to compact).
   virtual std::uint64_t records_since_snapshot(MissionKey key) = 0;
+
+  // Ownership, for stores shared by several servers. A store of one server
+  // holds every mission it lists, and these keep their defaults.
+
+  /// Takes a mission this server does not hold yet (its holder's lease ran
+  /// out, or it has none): its key, to load() it; nullopt when there is no
+  /// such mission. Throws MissionMoved when another server holds it.
+  virtual std::optional<MissionKey> claim(const std::string& /*name*/) { return std::nullopt; }
+  /// Throws MissionMoved unless this server still holds the mission.
+  virtual void check_held(MissionKey /*key*/) {}
+  /// Called (from the store's own thread) for every mission this server
+  /// finds it no longer holds, with the new holder's address. An empty
+  /// function stops the calls; once set() returns, no call is running.
+  using LostHandler = std::function<void(MissionKey key, const std::string& owner)>;
+  virtual void on_lost(LostHandler /*handler*/) {}
 };
 
 }  // namespace uavroute::server

@@ -21,11 +21,16 @@
 #include "server/store/record_codec.hpp"
 #include "server/store/salvage.hpp"
 #include "server/store/sqlite_store.hpp"
+#include "tests/server/store_contract.hpp"
 
 using namespace uavroute;
 using namespace uavroute::server;
 using namespace uavroute::protocol;
 using nlohmann::json;
+using test::call;
+using test::essence;
+using test::fill;
+using test::StoreOpener;
 namespace fs = std::filesystem;
 
 namespace {
@@ -37,64 +42,13 @@ std::string temp_dir(const std::string& tag) {
   return dir.string();
 }
 
-json call(Service& s, const std::string& method, const json& params) {
-  const std::string out = handle_line(
-      s, dump({{"jsonrpc", "2.0"}, {"id", 1}, {"method", method}, {"params", params}}), nullptr);
-  return json::parse(out);
-}
-
-// Three missions with 100 destinations each, some removed and some UAV moves.
-void fill(Service& s) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(0, 3000);
-  for (const char* name : {"alpha", "bravo", "charlie"}) {
-    REQUIRE(call(s, "mission.create",
-                 {{"mission", name},
-                  {"uavs",
-                   {{{"id", "u1"}, {"x", 0}, {"y", 0}, {"turn_radius", 30}},
-                    {{"id", "u2"}, {"x", 3000}, {"y", 0}, {"turn_radius", 50}}}}})
-                .contains("result"));
-    for (int i = 0; i < 100; ++i) {
-      call(s, "destinations.add",
-           {{"mission", name},
-            {"destinations", {{{"id", "d" + std::to_string(i)}, {"x", u(rng)}, {"y", u(rng)}}}}});
-      if (i % 7 == 3)
-        call(s, "destinations.remove", {{"mission", name}, {"ids", {"d" + std::to_string(i - 2)}}});
-      if (i % 13 == 0)
-        call(s, "uavs.update",
-             {{"mission", name},
-              {"uav", {{"id", "u1"}, {"x", u(rng)}, {"y", u(rng)}, {"heading", 1}}}});
-    }
-  }
-}
-
-// What a restored mission must equal: its version, its destinations, its
-// certificate (served routes are improved on a time budget).
-json essence(Service& s, const std::string& name) {
-  const json r = call(s, "routes.get", {{"mission", name}})["result"];
-  std::set<std::string> dests;
-  for (const auto& route : r["routes"])
-    for (const auto& d : route["sequence"])
-      dests.insert(d.get<std::string>());
-  const json v = call(s, "mission.verify", {{"mission", name}})["result"];
-  return {{"version", r["version"]},
-          {"destinations", dests},
-          {"weight", v["rebuilt_weight"]},
-          {"ok", v["ok"]}};
+StoreOpener sqlite_at(const std::string& dir) {
+  return [dir] { return std::make_unique<SqliteStore>(dir, false); };
 }
 
 std::map<std::string, json> restart(const std::string& dir,
                                     std::vector<RestoreReport>* reports = nullptr) {
-  SqliteStore store(dir, false);
-  Service s(&store);
-  s.open_store();
-  auto r = s.restore_all();
-  if (reports) *reports = r;
-  std::map<std::string, json> out;
-  const json list = call(s, "mission.list", json::object());
-  for (const auto& m : list["result"]["missions"])
-    out[m["mission"]] = essence(s, m["mission"]);
-  return out;
+  return test::restart(sqlite_at(dir), reports);
 }
 
 }  // namespace
@@ -132,48 +86,13 @@ TEST_CASE("store: every command and a snapshot survive the record format", "[ser
 TEST_CASE("store: a restored mission is the one that was stored; snapshots bound the replay",
           "[server][store]") {
   const std::string dir = temp_dir("restore");
-  std::map<std::string, json> before;
-  {
-    SqliteStore store(dir, false);
-    Service::Options o;
-    o.snapshot_every = 40;
-    Service s(&store, o);
-    fill(s);
-    for (const char* name : {"alpha", "bravo", "charlie"})
-      before[name] = essence(s, name);
-  }
-  std::vector<RestoreReport> reports;
-  CHECK(restart(dir, &reports) == before);
-  REQUIRE(reports.size() == 3);
-  for (const auto& r : reports) {
-    CHECK(r.ok);
-    CHECK(r.replayed <= 40);  // the rest came from the snapshot
-  }
+  test::check_restored_mission_is_stored(sqlite_at(dir));
   fs::remove_all(dir);
 }
 
 TEST_CASE("store: versions only grow across a restart", "[server][store]") {
   const std::string dir = temp_dir("versions");
-  std::uint64_t served = 0;
-  {
-    SqliteStore store(dir, false);
-    Service s(&store);
-    fill(s);
-    // Improvements publish versions that are not logged.
-    for (int i = 0; i < 5; ++i)
-      call(s, "mission.improve", {{"mission", "alpha"}, {"budget_ms", 5}});
-    served = call(s, "routes.get", {{"mission", "alpha"}})["result"]["version"];
-  }
-  SqliteStore store(dir, false);
-  Service s(&store);
-  s.open_store();
-  s.restore_all();
-  CHECK(call(s, "routes.get", {{"mission", "alpha"}})["result"]["version"].get<std::uint64_t>() >=
-        served);
-  const json r =
-      call(s, "destinations.add",
-           {{"mission", "alpha"}, {"destinations", {{{"id", "new"}, {"x", 1}, {"y", 1}}}}});
-  CHECK(r["result"]["version"].get<std::uint64_t>() > served);
+  test::check_versions_grow_across_restart(sqlite_at(dir));
   fs::remove_all(dir);
 }
 
@@ -293,41 +212,7 @@ TEST_CASE("store: a row that fails its checksum is refused, and salvage keeps th
 TEST_CASE("store: a mission deleted while changes queue behind it stays deleted",
           "[server][store]") {
   const std::string dir = temp_dir("race");
-  std::map<std::string, json> live;
-  {
-    SqliteStore store(dir, false);
-    Service s(&store);
-    std::atomic<bool> stop{false};
-    std::vector<std::thread> adders;
-    for (int t = 0; t < 3; ++t) {
-      adders.emplace_back([&, t] {
-        for (int i = 0; !stop; ++i) {
-          call(s, "destinations.add",
-               {{"mission", "victim"},
-                {"destinations",
-                 {{{"id", "t" + std::to_string(t) + "-" + std::to_string(i)},
-                   {"x", i % 50},
-                   {"y", t}}}}});
-        }
-      });
-    }
-    for (int round = 0; round < 30; ++round) {
-      call(s, "mission.create",
-           {{"mission", "victim"}, {"uavs", {{{"id", "u"}, {"x", 0}, {"y", 0}}}}});
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      call(s, "mission.delete", {{"mission", "victim"}});
-    }
-    call(s, "mission.create",
-         {{"mission", "victim"}, {"uavs", {{{"id", "u"}, {"x", 0}, {"y", 0}}}}});
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    stop = true;
-    for (auto& a : adders)
-      a.join();
-    live["victim"] = essence(s, "victim");
-  }
-  // After the restart, exactly what was live: nothing of an earlier
-  // incarnation comes back.
-  CHECK(restart(dir) == live);
+  test::check_deleted_mission_stays_deleted(sqlite_at(dir));
   fs::remove_all(dir);
 }
 
