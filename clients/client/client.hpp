@@ -85,7 +85,7 @@ class Client {
   json call(const std::string& method, const json& params = json::object());
   /// The server this client is connected to now.
   const std::string& server() const { return servers_[current_]; }
-  /// Calls sent again to another server, since the start.
+  /// Servers given up on (dead or silent) and left for the next, since the start.
   std::size_t failovers() const { return failovers_; }
   /// A batch: one response object per call, in order (each has "result" or
   /// "error").

@@ -94,7 +94,7 @@ Stream run_stream(const std::string& list, const std::string& mission, int n,
 
 }  // namespace
 
-TEST_CASE("pg failover: kill -9 the owner of a busy mission mid-stream; nothing acknowledged lost",
+TEST_CASE("pg failover: kill -9 the owner of a busy mission mid-stream, nothing acknowledged lost",
           "[e2e][pg][failover]") {
   const std::string url = pg_fresh_database("kill");
   Servers servers = start_servers(url, 3);
@@ -141,7 +141,7 @@ TEST_CASE("pg failover: kill -9 the owner of a busy mission mid-stream; nothing 
   }
 }
 
-TEST_CASE("pg failover: split brain; the paused owner's writes never land, it says where to go",
+TEST_CASE("pg failover: split brain: the paused owner's writes never land, it says where to go",
           "[e2e][pg][failover]") {
   const std::string url = pg_fresh_database("brain");
   Servers servers = start_servers(url, 2);

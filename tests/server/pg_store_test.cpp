@@ -43,7 +43,7 @@ json add(const std::string& mission, const std::string& id, double x) {
 
 }  // namespace
 
-TEST_CASE("pg store: a restored mission is the one that was stored; snapshots bound the replay",
+TEST_CASE("pg store: a restored mission is the one that was stored, and snapshots bound the replay",
           "[server][store][pg]") {
   check_restored_mission_is_stored(pg_at(pg_fresh_database("restore")));
 }
@@ -107,7 +107,7 @@ TEST_CASE("pg store: a record that fails its checksum makes its mission unavaila
   CHECK(call(s, "routes.get", {{"mission", "alpha"}}).contains("result"));
 }
 
-TEST_CASE("pg store: a change is acknowledged only once committed; a lost link loses nothing",
+TEST_CASE("pg store: a change is acknowledged only once committed, and a lost link loses nothing",
           "[server][store][pg]") {
   const std::string url = pg_fresh_database("commit");
   PgStore store(pg_options(url));

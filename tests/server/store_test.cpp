@@ -83,7 +83,7 @@ TEST_CASE("store: every command and a snapshot survive the record format", "[ser
   CHECK_THROWS_AS(decode_command(bomb), DecodeError);
 }
 
-TEST_CASE("store: a restored mission is the one that was stored; snapshots bound the replay",
+TEST_CASE("store: a restored mission is the one that was stored, and snapshots bound the replay",
           "[server][store]") {
   const std::string dir = temp_dir("restore");
   test::check_restored_mission_is_stored(sqlite_at(dir));
