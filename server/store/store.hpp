@@ -60,7 +60,6 @@ class MissionNameTaken : public StoreFailure {
   using StoreFailure::StoreFailure;
 };
 
-
 struct StoredCommand {
   std::uint64_t seq = 0;
   std::uint64_t version = 0;  // the mission's version after it
