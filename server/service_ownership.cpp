@@ -25,6 +25,7 @@ Service::EntryPtr Service::claim_entry(const std::string& name) {
     const auto it = missions_.find(name);
     if (it != missions_.end()) return it->second;  // claimed by a request beside this one
     missions_.emplace(name, e);
+    counts_->missions++;
   }
   const RestoreReport r = restore_one(name, e);
   if (r.ok) {
@@ -63,8 +64,13 @@ void Service::drop_lost(MissionKey key, const std::string& owner) {
   }
   if (!e) return;
   std::lock_guard<std::mutex> lock(e->lock);
+  if (e->state == State::deleted) return;  // deleted here meanwhile
   // Requests already holding the entry find it gone; its next claim here
   // (once the other server lets go) restores it afresh from the store.
+  if (e->state == State::live) {
+    count_destinations(-static_cast<std::int64_t>(e->mission.destination_count()));
+  }
+  counts_->missions--;
   e->state = State::deleted;
   const std::string line = protocol::dump({{"jsonrpc", "2.0"},
                                            {"method", "mission.moved"},

@@ -156,7 +156,10 @@ TEST_CASE("pg failover: split brain: the paused owner's writes never land, it sa
   Client subscriber(a.address());
   subscriber.call("mission.subscribe", {{"mission", "m"}});
   Client stream(server_list(servers), failover(700ms));
-  stream.call("destinations.add", add("m", "x0", 10));
+  // A subscriber through the list: it follows the mission when A lets go.
+  Client watcher(server_list(servers), failover(700ms));
+  watcher.call("mission.subscribe", {{"mission", "m"}});
+  const auto x0 = stream.call("destinations.add", add("m", "x0", 10))["version"].get<long long>();
 
   a.signal(SIGSTOP);  // paused past its lease (1 s)
   for (int k = 1; k < 6; ++k)
@@ -182,13 +185,31 @@ TEST_CASE("pg failover: split brain: the paused owner's writes never land, it sa
   REQUIRE(refused.contains("error"));
   CHECK(refused["error"]["code"] == -32014);
   CHECK(refused["error"]["data"]["owner"] == b.address());
+  // The list's subscriber was moved to B, resumed at a version past the
+  // last it saw, and hears B's next change.
+  std::optional<json> resumed;
+  for (int i = 0; i < 50 && !resumed; ++i) {
+    auto n = watcher.next_notification(100ms);
+    if (n && n->value("method", "") == "session.resumed") resumed = n;
+  }
+  REQUIRE(resumed);
+  CHECK((*resumed)["params"]["server"] == b.address());
+  CHECK((*resumed)["params"]["version"].get<long long>() > x0);
+  const auto last = stream.call("destinations.add", add("m", "x6", 17))["version"];
+  std::optional<json> heard;
+  for (int i = 0; i < 50 && !heard; ++i) {
+    auto n = watcher.next_notification(100ms);
+    if (n && n->value("method", "") == "routes.changed" && (*n)["params"]["version"] == last)
+      heard = n;
+  }
+  CHECK(heard);
   // None of A's writes landed: the requests it held while paused were
-  // refused when it woke; the log has the create, 3 + 6 adds, once each.
+  // refused when it woke; the log has the create, 3 + 7 adds, once each.
   pqxx::connection c(url);
   pqxx::nontransaction n(c);
-  CHECK(n.exec("SELECT count(*) FROM uavroute.records")[0][0].as<long long>() == 10);
+  CHECK(n.exec("SELECT count(*) FROM uavroute.records")[0][0].as<long long>() == 11);
   const std::set<std::string> served = served_ids(stream, "m");
   CHECK(served.count("ghost") == 0);
-  CHECK(served.size() == 9);
+  CHECK(served.size() == 10);
   CHECK(stream.call("mission.verify", {{"mission", "m"}})["ok"] == true);
 }
