@@ -131,3 +131,6 @@ add_test(NAME pg.python_failover COMMAND ${UAVROUTE_PYTHON}
   ${PROJECT_SOURCE_DIR}/clients/python)
 set_tests_properties(pg.python_failover PROPERTIES FIXTURES_REQUIRED pg
   ENVIRONMENT "UAVROUTE_TEST_PG_STATE=${UAVROUTE_PG_STATE}")
+add_test(NAME pg.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pg_cli_test.sh
+  $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${UAVROUTE_PG_STATE})
+set_tests_properties(pg.cli PROPERTIES FIXTURES_REQUIRED pg)
