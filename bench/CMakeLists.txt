@@ -11,6 +11,7 @@ add_executable(uavroute-bench
   restart_bench.cpp
   route_quality.cpp
   route_quality_fleet.cpp
+  live_bench.cpp
 )
 target_link_libraries(uavroute-bench PRIVATE uavroute_cli_support uavroute_core
   uavroute_incremental uavroute_server uavroute_warnings)

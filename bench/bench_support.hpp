@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <thread>
 #include <vector>
 
 #include "clients/cli/cli_support.hpp"
@@ -37,5 +38,6 @@ void add_incremental_bench(CLI::App& app, cli::Context& ctx);
 void add_server_bench(CLI::App& app, cli::Context& ctx);
 void add_quality_bench(CLI::App& app, cli::Context& ctx);
 void add_restart_bench(CLI::App& app, cli::Context& ctx);
+void add_live_bench(CLI::App& app, cli::Context& ctx);
 
 }  // namespace uavroute::bench

@@ -59,7 +59,6 @@ void change(Service& s, const std::string& mission, std::string_view method,
 void one_big_mission(const std::string& dir, std::uint64_t snapshot_every, int changes) {
   SqliteStore store(dir, false);
   Service::Options o;
-  o.improve = false;
   o.snapshot_every = snapshot_every;
   Service s(&store, o);
   nlohmann::json uavs = nlohmann::json::array();
@@ -98,7 +97,6 @@ void one_big_mission(const std::string& dir, std::uint64_t snapshot_every, int c
 void many_missions(const std::string& dir, std::uint64_t snapshot_every, int missions) {
   SqliteStore store(dir, false);
   Service::Options o;
-  o.improve = false;
   o.snapshot_every = snapshot_every;
   Service s(&store, o);
   std::mt19937_64 rng(9);
@@ -127,7 +125,6 @@ Timing restart(const std::string& dir) {
   const auto t0 = Clock::now();
   SqliteStore store(dir, false);
   Service::Options o;
-  o.improve = false;
   Service s(&store, o);
   s.open_store();
   t.open_ms = ms_since(t0);

@@ -174,13 +174,11 @@ void dubins_quality_table(const QualityOptions& options) {
 void live_quality_table() {
   std::printf("## Live mission: served after a stream against best from scratch\n\n");
   std::printf(
-      "| UAVs | destinations | changes | served after the stream | after idle "
-      "improvement | best from scratch | served / best |\n|---|---|---|---|---|---|---|\n");
+      "| UAVs | destinations | changes | served after the stream | after 400 ms of "
+      "optimiser | best from scratch | served / best |\n|---|---|---|---|---|---|---|\n");
   std::mt19937_64 rng(97);
   std::uniform_real_distribution<double> u(0.0, 10000.0);
-  Mission::Options improving;
-  improving.improve = true;
-  Mission m(improving);
+  Mission m;
   for (int k = 0; k < 4; ++k)
     m.add_uav({"u" + std::to_string(k), {u(rng), u(rng), 0.0}, 50.0, 0.0, std::nullopt});
   std::vector<Destination> batch;
@@ -200,7 +198,7 @@ void live_quality_table() {
     live.pop_back();
   }
   const double streamed = m.cost();
-  m.improve(400.0, 16);  // what an idle server does, in 400 ms
+  m.improve(400.0, 16);  // what the server's optimiser does in 400 ms
   const double idle = m.cost();
   const double best = best_search(m.problem()).cost;
   std::printf("| 4 | 1000 | 2000 | %.0f | %.0f | %.0f | %.3f |\n\n", streamed, idle, best,

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   uavroute::bench::add_server_bench(app, ctx);
   uavroute::bench::add_quality_bench(app, ctx);
   uavroute::bench::add_restart_bench(app, ctx);
+  uavroute::bench::add_live_bench(app, ctx);
   uavroute::cli::name_command_groups(app, "Benchmarks");
   app.footer(
       "Run 'uavroute-bench BENCHMARK --help' for its options. Dubins paths:\n"

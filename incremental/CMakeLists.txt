@@ -6,8 +6,14 @@ target_include_directories(uavroute_incremental_cgal PRIVATE ${PROJECT_SOURCE_DI
 target_link_libraries(uavroute_incremental_cgal PRIVATE CGAL::CGAL Eigen3::Eigen uavroute_warnings)
 target_compile_features(uavroute_incremental_cgal PRIVATE cxx_std_20)
 add_library(uavroute_incremental STATIC
-  mission.cpp
   commands.cpp
+  mission.cpp
+  mission_plan.cpp
+  mission_snapshot.cpp
+  mission_verify.cpp
+  mva_route.cpp
+  plan_route.cpp
+  plan_search.cpp
 )
 target_include_directories(uavroute_incremental PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavroute_incremental

@@ -402,6 +402,24 @@ IncrementalForest IncrementalForest::build(const std::vector<VertexSpec>& vertic
   return f;
 }
 
+std::vector<VertexId> IncrementalForest::nearby(VertexId v, int rings) const {
+  std::vector<VertexId> out{v};
+  std::size_t from = 0;
+  for (int ring = 0; ring < rings; ++ring) {
+    const std::size_t to = out.size();
+    for (std::size_t i = from; i < to; ++i) {
+      geo_->for_each_candidate(out[i], [&](VertexId w) { out.push_back(w); });
+    }
+    from = to;
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(from), out.end());
+    out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(from), out.end()), out.end());
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  out.erase(std::remove(out.begin(), out.end(), v), out.end());
+  return out;
+}
+
 SpanningTree IncrementalForest::rebuilt_forest() const {
   std::vector<VertexSpec> vs;
   for (VertexId v = 1; v < slots_.size(); ++v) {

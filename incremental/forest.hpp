@@ -86,6 +86,11 @@ class IncrementalForest {
   SpanningTree forest() const;
   /// W, kept up to date by every change (O(1)).
   Length weight() const { return weight_; }
+  /// Live vertices near v in the plane: its Delaunay neighbours and the
+  /// points at its location, and with rings = 2 their neighbours too.
+  /// Sorted by id, without v.
+  std::vector<VertexId> nearby(VertexId v, int rings = 2) const;
+
   /// Vertices whose tree edges changed in the last insert or remove.
   const std::vector<VertexId>& last_touched() const { return touched_; }
 

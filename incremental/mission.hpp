@@ -1,36 +1,36 @@
-// Mission: the live state of one mission, changed one request at a time.
+// Mission: the live state of one mission, changed one command at a time.
 //
-// It holds UAVs (id, pose, turning radius, home) and destinations (id,
-// point), the MVA spanning forest over them (IncrementalForest), and each
-// UAV's route: the preorder of its tree, flown by algorithm S (free arrival
-// headings) from its latest pose and back home. Every change
-// - is validated completely before anything moves, so a change that fails
-//   throws Error (naming the field) and leaves the state and version as
-//   they were;
-// - updates the forest locally, recomputes only the routes of UAVs whose
-//   trees changed, and in those only the legs from the first changed
-//   position on (a leg's start heading is the previous leg's arrival);
-// - returns the new version (monotonic) and the UAVs whose routes changed.
-// Small pose updates (under Options::coalesce_distance from the position
-// the forest holds, the UAV's "anchor") change the first legs only; the
-// reported lower bound stays valid by subtracting those displacements.
+// It holds two things, kept apart (docs/incremental.md):
+// - the certificate: the MVA spanning forest over UAVs and destinations
+//   (IncrementalForest), its weight as a certified lower bound, and MVA's
+//   routes on it (MvaRoute per UAV), all maintained exactly and verifiable
+//   against a from-scratch rebuild;
+// - the plan: the routes actually served (PlanRoute per UAV: an order and an
+//   arrival heading at each stop). It persists across changes and is
+//   repaired locally by each one — a new destination goes where it lengthens
+//   the plan least among the places next to its neighbours, a removed one is
+//   spliced out, a pose or home change re-flies one leg — and it is improved
+//   by the optimiser (improve(), or a background worker through plan_job()
+//   and apply_plan()). It is never longer in total than MVA's routes: a
+//   repair that would leave it longer serves MVA's routes instead.
 //
-// verify() rebuilds the forest from scratch with core (Delaunay + Kruskal,
-// same tie-break order) and the MVA routes on it, and compares; on a
-// mismatch the rebuilt state replaces the incremental one.
+// Every change is validated completely before anything moves (commands.hpp)
+// and returns the new version and the UAVs whose served routes changed.
+// Small pose updates (under Options::coalesce_distance from where the forest
+// holds the UAV, its anchor) leave the forest as it is; the reported lower
+// bound stays valid by subtracting those displacements.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "core/headings.hpp"
 #include "core/problem.hpp"
 #include "incremental/commands.hpp"
 #include "incremental/forest.hpp"
+#include "incremental/mva_route.hpp"
+#include "incremental/plan_route.hpp"
 
 namespace uavroute {
 
@@ -76,9 +76,10 @@ struct VerifyReport {
   bool weight_match = false;
   bool allocation_match = false;
   bool mva_cache_match = false;    // every cached MVA route equals a freshly flown one
-  bool bound_within_cost = false;  // the reported lower bound ≤ the served cost
   bool served_within_mva = false;  // served cost ≤ MVA cost on the same state
-  bool destinations_once = false;
+  bool destinations_once = false;  // every live destination in exactly one served route
+  bool plan_flown_match = false;   // every served leg equals a fresh flight of it
+  bool bound_within_cost = false;  // the reported lower bound ≤ the served cost
   Length incremental_weight = 0.0;
   Length rebuilt_weight = 0.0;
   Length served_cost = 0.0;
@@ -89,22 +90,23 @@ struct VerifyReport {
   std::string detail;           // what differed, when something did
 };
 
+/// A copy of what the optimiser needs, taken under the mission's lock and
+/// searched without it (plan_job / apply_plan).
+struct PlanJob {
+  std::uint64_t epoch = 0;                         // the mission's plan epoch when taken
+  std::vector<std::string> uavs;                   // vehicle v is uavs[v]
+  std::vector<VertexId> destinations;              // destination index → vertex
+  std::vector<Uav> vehicles;                       // poses, homes, radii
+  std::vector<Point> points;                       // destination index → point
+  std::vector<std::vector<std::uint32_t>> routes;  // the served orders, by index
+  std::vector<std::vector<Angle>> headings;        // their arrival headings
+  Length cost = 0.0;                               // the served total when taken
+};
+
 class Mission {
  public:
   struct Options {
     double coalesce_distance = 1.0;  // metres; pose updates closer than this keep the forest
-    // Serve improved routes: after each change, each refreshed route's order
-    // is improved by 2-opt/Or-opt for up to improve_ms, and served when it
-    // is shorter than MVA's route (which stays the guarantee).
-    bool improve = false;
-    double improve_ms = 2.0;
-    // Headings per destination for the per-change heading DP (0: none),
-    // re-planned from the first changed position with cached layers.
-    int change_headings = 8;
-    // ... but only when the layers to redo cost at most this many Dubins
-    // lengths ((layers after the change) × k²; ~6,000 is about a
-    // millisecond); longer re-plans wait for the idle pass.
-    double change_dp_budget = 6000.0;
   };
 
   Mission() = default;
@@ -135,104 +137,115 @@ class Mission {
                                 const std::vector<std::string>& visited);
   ChangeResult apply_set_home(const std::string& id, const Pose& home);
 
-  /// The state that determines the certificate, as plain values (to store).
-  MissionSnapshot snapshot() const;
-  /// A mission in exactly the state a snapshot was taken of: the same
-  /// forest (vertex ids compacted in order, which keeps every tie-break and
-  /// child order), the same MVA routes and version. Served routes start as
-  /// MVA's (the optimiser improves them again).
-  static Mission restore(const MissionSnapshot& snapshot, Options options);
-  /// Raises the version to at least v (versions only grow: after a restart
-  /// the count resumes above every version served before).
-  void raise_version(std::uint64_t v) { version_ = std::max(version_, v); }
-
   std::uint64_t version() const { return version_; }
+  /// The version of the last change of the state (improvements of the plan
+  /// publish versions too, but change nothing else).
+  std::uint64_t state_version() const { return state_version_; }
   std::size_t uav_count() const { return uav_order_.size(); }
   std::size_t destination_count() const { return dest_by_id_.size(); }
   bool has_uav(const std::string& id) const { return uav_by_id_.count(id) != 0; }
   bool has_destination(const std::string& id) const { return dest_by_id_.count(id) != 0; }
 
-  /// Routes of the given UAVs (all when empty), in UAV insertion order.
-  /// Unknown ids are an Error naming the field `uavs[i]`.
+  /// Served routes of the given UAVs (all when empty), in UAV insertion
+  /// order. Unknown ids are an Error naming the field `uavs[i]`.
   std::vector<MissionRoute> routes(const std::vector<std::string>& uavs = {}) const;
+  /// The served total.
   Length cost() const;
+  /// MVA's total on the same state (the guarantee).
+  Length mva_cost() const;
   /// A certified lower bound on the optimal total length for this state.
   Length lower_bound() const;
-  /// The current problem (UAV poses and homes, destinations), e.g. to store.
+  /// The forest's vertex slots (live or not): stays within twice what is
+  /// live, plus a constant, however long the mission runs.
+  std::size_t vertex_slots() const { return forest_.slot_count(); }
+  /// The current problem (UAV poses and homes, destinations), e.g. to solve.
   Problem problem() const;
 
   VerifyReport verify();
 
-  /// A longer improvement of every route (local search for up to
-  /// budget_ms in all, then arrival headings by dynamic programming over
-  /// `headings` per destination); routes that get shorter are served. A new
-  /// version when any route changed. Routes only: nothing else changes.
+  /// The optimiser on the plan for up to budget_ms, synchronously (arrival
+  /// headings by dynamic programming over `headings` per destination). A new
+  /// version when a served route changed.
   ChangeResult improve(double budget_ms, int headings = 16);
+  /// Changes to the set of destinations or UAVs advance the epoch; an
+  /// optimised plan applies only to the epoch it was made for.
+  std::uint64_t plan_epoch() const { return epoch_; }
+  PlanJob plan_job() const;
+  /// Serves an optimised plan for `job` (orders by destination index and
+  /// arrival headings, per vehicle) when the epoch is still the job's and
+  /// the plan, flown from the current poses, is shorter than what is served.
+  ChangeResult apply_plan(const PlanJob& job, const std::vector<std::vector<std::uint32_t>>& routes,
+                          const std::vector<std::vector<Angle>>& headings);
 
   /// For a one-UAV mission, computes the Held–Karp bound of the current
-  /// state (O(n²) per ascent step, a few hundred steps at most) and keeps it
-  /// for this version: lower_bound() then reports the tighter of it and the
-  /// forest's. Does nothing for several UAVs. Returns the bound in use.
+  /// state and keeps it until the next change: lower_bound() then reports
+  /// the tighter of it and the forest's. Does nothing for several UAVs.
+  /// Returns the bound in use.
   Length tighten_bound();
+  /// Keeps a bound computed elsewhere for the state of `version` (ignored
+  /// when the mission has changed since; improvements of the plan do not
+  /// change the state).
+  void set_tight_bound(std::uint64_t version, Length bound);
+
+  /// The state that determines the certificate, as plain values (to store).
+  MissionSnapshot snapshot() const;
+  /// A mission in exactly the state a snapshot was taken of: the same
+  /// forest (vertex ids compacted in order, which keeps every tie-break and
+  /// child order), the same MVA routes and version. The plan starts as
+  /// MVA's routes (the optimiser improves it again).
+  static Mission restore(const MissionSnapshot& snapshot, Options options);
+  /// Raises the version to at least v (versions only grow: after a restart
+  /// the count resumes above every version served before).
+  void raise_version(std::uint64_t v) { version_ = std::max(version_, v); }
 
  private:
-  // A leg as kept between changes: its target by vertex (kNoVertex: home),
-  // so that keeping and splicing legs copies no strings.
-  struct CachedLeg {
-    VertexId to = kNoVertex;
-    DubinsWord word = DubinsWord::S;
-    Length length = 0.0;
-    Angle arrival_heading = 0.0;
-  };
+  static constexpr std::uint32_t kNoSlot = static_cast<std::uint32_t>(-1);
   struct UavState {
     Uav uav;  // id, latest pose, radius, home
     VertexId vertex;
-    Point anchor;                    // where the forest holds it
-    std::vector<VertexId> sequence;  // destination vertices in flying order
-    std::vector<CachedLeg> legs;
-    Length length = 0.0;
-    // The served route when it beats MVA's (active), else MVA's is served.
-    struct Served {
-      bool active = false;
-      bool cross = false;  // holds destinations of other UAVs' trees
-      std::vector<VertexId> sequence;
-      std::vector<CachedLeg> legs;
-      Length length = 0.0;
-    } served;
-    Length served_length() const { return served.active ? served.length : length; }
-    HeadingCache headings;  // the per-change heading DP's layers
+    Point anchor;        // where the forest holds it
+    std::uint32_t slot;  // a number of its own for the plan's owner table
+    MvaRoute mva;
+    PlanRoute plan;
   };
   struct DestState {
     Destination dest;
     VertexId vertex;
   };
 
-  void drop_destinations(const std::vector<std::string>& ids, std::vector<VertexId>& owners);
   void collect_touched(std::vector<VertexId>& owners) const;
-  // Recomputes the routes of these UAVs (by vertex) and returns their ids.
-  std::vector<std::string> refresh(std::vector<VertexId> owners);
-  // Returns whether the route changed.
-  bool refresh_uav(UavState& u, bool pose_changed);
-  // Tries to beat the current served route; returns whether it did.
-  // `changed_at`: the first changed position of the route (searched first).
-  bool improve_uav(UavState& u, double ms, int headings, std::size_t changed_at = 0);
-  ChangeResult commit(std::vector<std::string> changed, bool keep_cross = false);
-  // Served routes that cross tree boundaries (from relocation) are only
-  // valid for the state they were made on: every change drops them first.
-  // Returns the UAVs whose served route fell back to MVA's.
-  std::vector<std::string> drop_cross();
-  // Moves destinations between served routes where the total gets shorter.
-  std::vector<std::string> relocate(double ms, int headings);
+  void refresh_mva(std::vector<VertexId> owners);
+  void name_vertex(VertexId v, const std::string& id);
+  void remove_destination(VertexId v, std::vector<VertexId>& owners,
+                          std::vector<std::string>& changed);
+  // A new version; `state` is false for an improvement of the plan alone.
+  ChangeResult commit(std::vector<std::string> changed, bool state = true);
+  UavState& uav_in_slot(std::uint32_t slot);
+  RouteFlyer flyer(const UavState& u) const { return RouteFlyer(forest_, u.uav); }
+
+  // The plan's repairs (mission_plan.cpp).
+  void plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip = kNoSlot);
+  void plan_remove(VertexId z, std::vector<std::string>& changed);
+  void plan_take_over(UavState& fresh, std::vector<std::string>& changed);
+  void plan_set(UavState& u, PlanRoute route);
+  // Serves MVA's routes when the plan has become longer in total.
+  void plan_within_mva(std::vector<std::string>& changed);
+
+  void compact_if_sparse();
   void rebuild_from_scratch();
 
   Options options_;
   IncrementalForest forest_;
   std::map<std::string, UavState> uav_by_id_;
   std::vector<std::string> uav_order_;  // insertion order
+  std::vector<std::string> uav_of_slot_;
   std::map<std::string, DestState> dest_by_id_;
   std::vector<std::string> id_of_vertex_;  // vertex → destination or UAV id
+  std::vector<std::uint32_t> plan_owner_;  // destination vertex → slot of its served route
   std::uint64_t version_ = 0;
-  std::uint64_t tight_version_ = static_cast<std::uint64_t>(-1);
+  std::uint64_t epoch_ = 0;
+  std::uint64_t state_version_ = 0;  // the version of the last change of the state
+  std::uint64_t tight_version_ = static_cast<std::uint64_t>(-1);  // the state it bounds
   Length tight_bound_ = 0.0;
 };
 

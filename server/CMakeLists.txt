@@ -24,6 +24,8 @@ add_library(uavroute_server STATIC
   service_changes.cpp
   service_restore.cpp
   service_ownership.cpp
+  service_optimiser.cpp
+  plan_optimiser.cpp
   request_handler.cpp
 )
 target_include_directories(uavroute_server PUBLIC ${PROJECT_SOURCE_DIR})

@@ -138,6 +138,25 @@ void add_storage_options(CLI::App& app, StorageOptions& o) {
       ->group(group);
 }
 
+void add_plan_options(CLI::App& app, PlanOptions& o) {
+  const std::string group = "Plan";
+  app.add_option("--optimiser-threads", o.threads,
+                 "Threads that keep improving the served plans (0: none)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str()
+      ->group(group);
+  app.add_option("--optimiser-share", o.share,
+                 "Share of a core each optimiser thread may use, in (0, 1]")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str()
+      ->group(group);
+  app.add_option("--optimiser-slice", o.slice_ms,
+                 "Milliseconds one round searches a mission's plan")
+      ->check(CLI::Range(1.0, 10000.0))
+      ->capture_default_str()
+      ->group(group);
+}
+
 Options parse_options(int argc, char** argv) {
   Options o;
   CLI::App app{
@@ -147,6 +166,7 @@ Options parse_options(int argc, char** argv) {
       "uavrouted"};
   add_network_options(app, o.net);
   add_storage_options(app, o.storage);
+  add_plan_options(app, o.plan);
   app.add_option("--threads", o.threads, "Worker threads for requests")
       ->check(CLI::Range(std::size_t{1}, std::size_t{256}))
       ->capture_default_str();

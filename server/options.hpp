@@ -40,9 +40,17 @@ struct StorageOptions {
   std::string url() const { return store.empty() ? "sqlite:" + data : store; }
 };
 
+/// The continuous optimiser of the served plans (server/plan_optimiser.hpp).
+struct PlanOptions {
+  int threads = 1;
+  double share = 0.5;      // of one core per thread
+  double slice_ms = 25.0;  // search time of one round
+};
+
 struct Options {
   NetworkOptions net;
   StorageOptions storage;
+  PlanOptions plan;
   std::size_t threads = 4;
   std::string log_level = "info";
 };
@@ -51,6 +59,8 @@ void add_network_options(CLI::App& app, NetworkOptions& o);
 /// Options of the store (its directory, durability; recovery and other
 /// back-ends belong here too).
 void add_storage_options(CLI::App& app, StorageOptions& o);
+
+void add_plan_options(CLI::App& app, PlanOptions& o);
 
 /// Parses the command line. --help prints the usage and exits 0; an error
 /// prints what is wrong and exits 2.

@@ -26,12 +26,6 @@ Service::Service(Store* store, Options options) : store_(store), options_(option
                    [c = counts_] { return static_cast<double>(c->destinations.load()); });
 }
 
-Mission::Options Service::mission_options() const {
-  Mission::Options o;
-  o.improve = options_.improve;
-  return o;
-}
-
 std::string Service::mission_param(const json& params) const {
   const std::string name = read_string(params, "", "mission");
   try {

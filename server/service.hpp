@@ -64,7 +64,6 @@ struct RestoreReport {
 class Service {
  public:
   struct Options {
-    bool improve = true;                  // serve improved routes (docs/incremental.md)
     std::uint64_t snapshot_every = 1000;  // records between snapshots of a mission
     std::uint64_t version_block = 1024;   // versions reserved at a time for improvements
     std::size_t max_missions = 100'000;
@@ -85,11 +84,14 @@ class Service {
   /// StoreFailure on failure, in which case nothing changed.
   json call(std::string_view method, const json& params, const std::shared_ptr<Subscriber>& caller);
 
-  /// Background work for missions left alone for `idle_ms`: a longer route
-  /// improvement (published as an ordinary route change) and, for one-UAV
-  /// missions, the tighter Held–Karp bound. Each mission once per version;
-  /// busy missions are skipped.
-  void improve_idle(double idle_ms, double budget_ms);
+  /// One round of the continuous optimiser (server/plan_optimiser.hpp): the
+  /// next mission whose plan may still improve, in turn, is searched for
+  /// `slice_ms` without its lock and the result served if still valid and
+  /// shorter (published as an ordinary route change). A mission whose last
+  /// slices found nothing waits for its next change; a one-UAV mission then
+  /// gets the tighter Held–Karp bound. Returns whether a mission was worked
+  /// on. `stop` (may be null) ends the search at once.
+  bool optimise_next(double slice_ms, const std::atomic<bool>* stop = nullptr);
 
   /// With a store shared by several servers: drop the missions the store
   /// reports taken over by another server, telling their subscribers where
@@ -114,11 +116,17 @@ class Service {
     std::uint64_t reserved_version = 0;
     std::vector<std::weak_ptr<Subscriber>> subscribers;
     std::chrono::steady_clock::time_point last_change = std::chrono::steady_clock::now();
-    std::uint64_t idle_done = static_cast<std::uint64_t>(-1);  // version last improved
+    // The optimiser's bookkeeping: slices in a row that found nothing for
+    // this epoch of the plan, and the version its bound was tightened for.
+    std::uint64_t searched_epoch = static_cast<std::uint64_t>(-1);
+    int quiet_slices = 0;
+    std::uint64_t bound_version = static_cast<std::uint64_t>(-1);
   };
   using EntryPtr = std::shared_ptr<Entry>;
 
-  Mission::Options mission_options() const;
+  Mission::Options mission_options() const { return {}; }
+  bool needs_search(const Entry& e) const;
+  void tighten_bound(const std::string& name, const EntryPtr& e);
   EntryPtr find_entry(const std::string& name);
   std::string mission_param(const json& params) const;
   void check_live(const Entry& e, const std::string& name) const;
@@ -158,6 +166,8 @@ class Service {
   std::shared_ptr<Counts> counts_ = std::make_shared<Counts>();
   std::mutex registry_lock_;
   std::map<std::string, EntryPtr, std::less<>> missions_;
+  std::mutex cursor_lock_;
+  std::string cursor_;  // the optimiser's last mission
   ServiceStats stats_;
 };
 

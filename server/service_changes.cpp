@@ -169,24 +169,4 @@ void Service::maybe_compact(Entry& e, const std::string& name) {
   }
 }
 
-void Service::improve_idle(double idle_ms, double budget_ms) {
-  std::vector<std::pair<std::string, EntryPtr>> all;
-  {
-    std::lock_guard<std::mutex> g(registry_lock_);
-    all.assign(missions_.begin(), missions_.end());
-  }
-  const auto now = std::chrono::steady_clock::now();
-  for (auto& [name, e] : all) {
-    std::unique_lock<std::mutex> lock(e->lock, std::try_to_lock);
-    if (!lock.owns_lock() || e->state != State::live) continue;  // busy: its changes come first
-    if (e->idle_done == e->mission.version()) continue;
-    if (std::chrono::duration<double, std::milli>(now - e->last_change).count() < idle_ms) continue;
-    if (!reserve_for_improvement(*e)) continue;
-    const ChangeResult change = e->mission.improve(budget_ms, 16);
-    if (!change.changed_uavs.empty()) notify(*e, name, change);
-    e->mission.tighten_bound();
-    e->idle_done = e->mission.version();
-  }
-}
-
 }  // namespace uavroute::server

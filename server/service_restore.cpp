@@ -60,7 +60,11 @@ RestoreReport Service::restore_one(const std::string& name, const EntryPtr& e) {
       }
       ++report.replayed;
     }
-    m.raise_version(reserved);
+    // The restored routes are MVA's, repaired by the replayed changes: not
+    // what was served before the stop (the optimiser's improvements are not
+    // logged), so they are published as a version of their own, above every
+    // version served before.
+    m.raise_version(std::max(reserved, m.version()) + 1);
     const VerifyReport v = m.verify();
     report.ok = v.ok;
     if (!v.ok) report.problem = "verification: " + v.detail;

@@ -9,6 +9,7 @@
 
 #include "server/net_server.hpp"
 #include "server/options.hpp"
+#include "server/plan_optimiser.hpp"
 #include "server/service.hpp"
 #include "server/store/open_store.hpp"
 #include "server/store/salvage.hpp"
@@ -61,32 +62,6 @@ std::thread start_restore(NetServer& net, Service& service) {
   });
 }
 
-// Idle missions get a longer improvement and, with one UAV, a tighter
-// bound: every 250 ms, missions unchanged for 500 ms, 50 ms each.
-void start_idle_improvement(NetServer& net, Service& service) {
-  auto timer = std::make_shared<asio::steady_timer>(net.io());
-  auto stopped = std::make_shared<bool>(false);
-  auto tick = std::make_shared<std::function<void()>>();
-  *tick = [&net, &service, timer, stopped, tick] {
-    timer->expires_after(std::chrono::milliseconds(250));
-    timer->async_wait([&net, &service, stopped, tick](const boost::system::error_code& ec) {
-      if (ec || *stopped) return;
-      net.in_flight()++;
-      asio::post(net.workers(), [&net, &service] {
-        service.improve_idle(500.0, 50.0);
-        net.in_flight()--;
-      });
-      (*tick)();
-    });
-  };
-  net.on_stop([timer, stopped, tick] {
-    *stopped = true;
-    timer->cancel();
-    *tick = nullptr;  // breaks the cycle tick → tick
-  });
-  (*tick)();
-}
-
 int run(const Options& opt) {
   // The network first: a bad address, a busy port, a missing token or a bad
   // certificate stop the start before the store is touched.
@@ -120,7 +95,10 @@ int run(const Options& opt) {
       if (t.joinable()) t.join();
     }
   } join_restorer{restorer};
-  start_idle_improvement(net, service);
+  // The served plans keep improving beside the request path.
+  PlanOptimiser optimiser(service, {opt.plan.threads, opt.plan.share, opt.plan.slice_ms});
+  optimiser.start();
+  net.on_stop([&optimiser] { optimiser.stop(); });
   if (!net.serve(service)) {
     // Work still running would use the service and the store while they
     // are destroyed; every committed change is durable, so leave now.

@@ -38,6 +38,7 @@ add_executable(uavroute_tests
   core/dubins_moves_test.cpp
   incremental/forest_test.cpp
   incremental/mission_test.cpp
+  incremental/plan_test.cpp
   server/service_test.cpp
   server/protocol_examples_test.cpp
   server/hardening_test.cpp

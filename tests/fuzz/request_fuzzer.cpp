@@ -39,7 +39,6 @@ struct World {
   std::unique_ptr<SqliteStore> store = SqliteStore::in_memory();
   Service::Options options = [] {
     Service::Options o;
-    o.improve = false;  // time-budgeted work would make runs irreproducible
     o.snapshot_every = 8;
     o.max_improve_ms = 0.5;
     return o;

@@ -127,13 +127,13 @@ TEST_CASE("mission: failed changes leave the state exactly as it was", "[increme
 namespace {
 
 // 2,000 random changes of every kind on a small mission, verified after each.
-void mixed_changes(int variant, Mission::Options options) {
+void mixed_changes(int variant, bool improving) {
   {
     std::mt19937_64 rng(500 + variant);
     std::uniform_real_distribution<double> u(0.0, 2000.0);
     std::uniform_real_distribution<double> h(-kPi, kPi);
     std::uniform_int_distribution<int> op(0, 99);
-    Mission m(options);
+    Mission m;
     int next_id = 0;
     std::vector<std::string> dests;
     std::vector<std::string> uavs;
@@ -204,9 +204,9 @@ void mixed_changes(int variant, Mission::Options options) {
         m.set_home(uavs[0], {p.x, p.y, h(rng)});
       }
       check_state(m);
-      if (options.improve && step % 40 == 0) {
-        // A longer improvement, which may move destinations between UAVs;
-        // every later change must drop those routes before they go stale.
+      if (improving && step % 40 == 0) {
+        // The optimiser, which may move destinations between UAVs; every
+        // later change repairs that plan, which must stay consistent.
         const double before = m.cost();
         m.improve(4.0, 6);
         CHECK(m.cost() <= before + 1e-9);
@@ -220,22 +220,19 @@ void mixed_changes(int variant, Mission::Options options) {
 
 TEST_CASE("mission: 12,000 mixed changes, verified after each", "[incremental][mission]") {
   for (int variant = 0; variant < 6; ++variant)
-    mixed_changes(variant, {});
+    mixed_changes(variant, false);
 }
 
-TEST_CASE("mission: improved routes served, never above MVA", "[incremental][mission]") {
-  Mission::Options improving;
-  improving.improve = true;
-  for (int variant : {0, 1, 4})
-    mixed_changes(variant, improving);
+TEST_CASE("mission: an improved plan repaired by every later change, never above MVA",
+          "[incremental][mission]") {
+  for (int variant : {0, 1, 2, 4, 5})
+    mixed_changes(variant, true);
 }
 
 TEST_CASE("mission: a longer improvement with heading DP", "[incremental][mission]") {
   std::mt19937_64 rng(79);
   std::uniform_real_distribution<double> u(0.0, 1500.0);
-  Mission::Options improving;
-  improving.improve = true;
-  Mission m(improving);
+  Mission m;
   m.add_uav({"a", {0, 0, 0}, 40, 0, {}});
   m.add_uav({"b", {1500, 1500, 2}, 90, 0, {}});
   std::vector<Destination> batch;
@@ -274,43 +271,46 @@ TEST_CASE("mission: a large mission, verified periodically", "[incremental][miss
   check_state(m);
 }
 
-TEST_CASE("mission: routes across trees, dropped by the next change", "[incremental][mission]") {
+TEST_CASE("mission: the plan persists: destinations moved across trees stay where they are",
+          "[incremental][mission]") {
   // Two UAVs flying home across each other's area: MVA's allocation (by
-  // starts) wastes the way home; relocation moves destinations across.
-  int moved_somewhere = 0;
+  // starts) wastes the way home; the optimiser moves destinations across,
+  // and later changes repair that plan instead of falling back to MVA's.
+  int moved_somewhere = 0;  // missions whose plan beats MVA's routes
   for (int t = 0; t < 10; ++t) {
     std::mt19937_64 rng(400 + t);
     std::uniform_real_distribution<double> u(0.0, 2000.0);
-    Mission::Options improving;
-    improving.improve = true;
-    Mission m(improving);
+    Mission m;
     m.add_uav({"a", {0, 0, 0}, 30, 0, Pose{2000, 2000, 0}});
     m.add_uav({"b", {2000, 2000, 0}, 30, 0, Pose{0, 0, 0}});
     std::vector<Destination> batch;
     for (int i = 0; i < 60; ++i)
       batch.push_back({"d" + std::to_string(i), {u(rng), u(rng)}});
     m.add_destinations(batch);
+    const double before = m.cost();
+    m.improve(50.0, 8);
+    CHECK(m.cost() <= before);
+    check_state(m);
     std::map<std::string, std::string> owner;
     for (const auto& r : m.routes()) {
       for (const auto& d : r.sequence)
         owner[d] = r.uav;
     }
-    const double before = m.cost();
-    m.improve(50.0, 8);
-    CHECK(m.cost() <= before);
-    check_state(m);
-    bool moved = false;
-    for (const auto& r : m.routes()) {
-      for (const auto& d : r.sequence)
-        moved = moved || owner[d] != r.uav;
-    }
-    moved_somewhere += moved;
-    // Any change drops the cross routes; every destination stays served once.
+    const double improved = m.cost();
+    // A removal splices one route; every other destination keeps its UAV.
     const ChangeResult c = m.remove_destinations({"d7"});
-    if (moved) CHECK(c.changed_uavs.size() == 2);
+    CHECK(c.changed_uavs.size() == 1);
     check_state(m);
     m.add_destinations({{"late", {1000, 1000}}});
     check_state(m);
+    for (const auto& r : m.routes()) {
+      for (const auto& d : r.sequence) {
+        if (d != "late") CHECK(owner[d] == r.uav);
+      }
+    }
+    moved_somewhere += m.cost() < m.mva_cost();
+    CHECK(m.cost() <= m.mva_cost());
+    CHECK(m.cost() <= improved + 2 * 2000.0 * std::sqrt(2.0));  // one insertion, bounded
   }
-  CHECK(moved_somewhere >= 3);
+  CHECK(moved_somewhere >= 8);
 }

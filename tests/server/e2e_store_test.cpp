@@ -2,6 +2,7 @@
 // lines on a raw socket, a store left restartable by anything acknowledged,
 // a damaged store refused and salvaged, one server per data directory,
 // versions across restarts, and a port that answers while missions restore.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -42,6 +43,15 @@ json create_params(const std::string& name, double x) {
           {"destinations", {{{"id", "a"}, {"x", x + 300}, {"y", 100}}}}};
 }
 
+std::vector<std::string> served_destinations(const json& routes) {
+  std::vector<std::string> ids;
+  for (const json& r : routes["routes"])
+    for (const json& id : r["sequence"])
+      ids.push_back(id.get<std::string>());
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
 }  // namespace
 
 TEST_CASE("e2e: hostile lines leave the server alive and unchanged", "[e2e][hardening]") {
@@ -73,7 +83,11 @@ TEST_CASE("e2e: hostile lines leave the server alive and unchanged", "[e2e][hard
   // Nothing acknowledged made the store unrestartable.
   UavroutedProcess again(dir);
   Client c2(again.address());
-  CHECK(call_when_restored(c2, "routes.get", {{"mission", "m"}})["version"] == before["version"]);
+  // The same destinations, served under a version above every one before
+  // (a restart publishes its restored routes as a new version).
+  const json after = call_when_restored(c2, "routes.get", {{"mission", "m"}});
+  CHECK(after["version"].get<long>() > before["version"].get<long>());
+  CHECK(served_destinations(after) == served_destinations(before));
   fs::remove_all(dir);
 }
 
@@ -200,7 +214,9 @@ TEST_CASE("e2e: a backup taken while serving restores every acknowledged change"
   UavroutedProcess server(restored);
   Client c(server.address());
   const json got = call_when_restored(c, "routes.get", {{"mission", "m"}});
-  CHECK(got["version"] == expected["version"]);
+  // The backup's state, its restored routes published under a version above
+  // every one served before (the optimiser's reservations may add more).
+  CHECK(got["version"].get<std::uint64_t>() > expected["version"].get<std::uint64_t>());
   std::set<std::string> want, have;
   for (const auto& r : expected["routes"])
     for (const auto& d : r["sequence"])

@@ -170,7 +170,14 @@ TEST_CASE("uavrouted: SIGTERM finishes while subscribers stop reading (finding 1
   // Everything acknowledged is there after the restart.
   ServerProcess server(dir);
   Client c(server.address());
-  CHECK(call_when_restored(c, "routes.get", {{"mission", "m"}})["version"].get<long>() == version);
+  // Every destination added is served, under a version above every one
+  // before (a restart publishes its restored routes as a new version).
+  const json after = call_when_restored(c, "routes.get", {{"mission", "m"}});
+  CHECK(after["version"].get<long>() > version);
+  std::size_t served = 0;
+  for (const json& r : after["routes"])
+    served += r["sequence"].size();
+  CHECK(served == 2030);
 }
 
 TEST_CASE("uavrouted: an answer larger than the backlog limit is delivered (finding 13)",

@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <random>
 #include <set>
+#include <thread>
 
+#include "server/plan_optimiser.hpp"
 #include "server/protocol/errors.hpp"
 #include "server/request_handler.hpp"
 #include "server/service.hpp"
@@ -185,11 +187,12 @@ TEST_CASE("service: acknowledged changes survive a restart", "[server][store]") 
   REQUIRE(reports.size() == 1);
   CHECK(reports[0].mission == "m1");
   CHECK(reports[0].ok);
-  // What is deterministic: the version, the destinations served, the
-  // certificate (the forest's weight). The served routes themselves are
-  // improved on a time budget and may differ.
+  // What is deterministic: the version (the restored routes are published
+  // as the next one), the destinations served, the certificate (the
+  // forest's weight). The served routes themselves are improved on a time
+  // budget and may differ.
   const json got = call(s, "routes.get", {{"mission", "m1"}})["result"];
-  CHECK(got["version"] == expected["version"]);
+  CHECK(got["version"] == expected["version"].get<std::uint64_t>() + 1);
   std::set<std::string> got_destinations;
   for (const auto& r : got["routes"])
     for (const auto& d : r["sequence"])
@@ -237,7 +240,8 @@ TEST_CASE("service: subscribers get only the changed routes", "[server]") {
   CHECK(watcher->lines.size() == 2);
 }
 
-TEST_CASE("service: idle missions get better routes and bounds", "[server]") {
+TEST_CASE("service: the optimiser improves plans beside the changes, and tightens bounds",
+          "[server]") {
   Service s(nullptr);
   json dests = json::array();
   std::mt19937_64 rng(5);
@@ -256,16 +260,99 @@ TEST_CASE("service: idle missions get better routes and bounds", "[server]") {
        {"params", {{"mission", "solo"}}}},
       watcher);
   const json before = call(s, "routes.get", {{"mission", "solo"}})["result"];
-  s.improve_idle(0.0, 100.0);
+  // Rounds until the optimiser has nothing left to do for this state.
+  int rounds = 0;
+  while (s.optimise_next(20.0) && rounds < 200)
+    ++rounds;
+  CHECK(rounds < 200);
   const json after = call(s, "routes.get", {{"mission", "solo"}})["result"];
-  CHECK(after["cost"].get<double>() <= before["cost"].get<double>());
+  CHECK(after["cost"].get<double>() < before["cost"].get<double>());
+  // Every improvement was published as a route change with a new version.
+  REQUIRE_FALSE(watcher->lines.empty());
+  CHECK(watcher->lines.back()["params"]["version"] == after["version"]);
+  CHECK(after["version"].get<int>() > before["version"].get<int>());
   // One UAV: the Held–Karp bound is tighter than the forest's.
   CHECK(after["lower_bound"].get<double>() > before["lower_bound"].get<double>());
   CHECK(after["lower_bound"].get<double>() <= after["cost"].get<double>());
-  if (after["version"] != before["version"]) CHECK(watcher->lines.size() == 1);
   CHECK(call(s, "mission.verify", {{"mission", "solo"}})["result"]["ok"] == true);
-  // Once per version: a second pass changes nothing.
-  const auto seen = watcher->lines.size();
-  s.improve_idle(0.0, 100.0);
-  CHECK(watcher->lines.size() == seen);
+  // Nothing left to do: the optimiser leaves it alone until it changes.
+  CHECK_FALSE(s.optimise_next(20.0));
+  call(s, "destinations.add",
+       {{"mission", "solo"}, {"destinations", {{{"id", "late"}, {"x", 1000}, {"y", 1000}}}}});
+  CHECK(s.optimise_next(20.0));
+}
+
+TEST_CASE("service: changes from many clients while the optimiser runs are never lost",
+          "[server][concurrency]") {
+  const std::string dir = temp_dir("optimiser");
+  std::set<std::string> expected;
+  {
+    SqliteStore store(dir, false);
+    Service s(&store);
+    call(s, "mission.create", kCreate);
+    for (const char* d : {"a", "b", "c"})
+      expected.insert(d);
+    PlanOptimiser optimiser(s, {1, 1.0, 5.0});
+    optimiser.start();
+    std::vector<std::thread> clients;
+    std::mutex lock;
+    std::atomic<int> refused{0}, backwards{0};  // Catch asserts on this thread only
+    for (int t = 0; t < 4; ++t) {
+      clients.emplace_back([&, t] {
+        std::mt19937_64 rng(100 + t);
+        std::uniform_real_distribution<double> u(-500, 1500);
+        std::uint64_t last = 0;
+        for (int i = 0; i < 150; ++i) {
+          const std::string id = "t" + std::to_string(t) + "-" + std::to_string(i);
+          const json r = call(
+              s, "destinations.add",
+              {{"mission", "m1"}, {"destinations", {{{"id", id}, {"x", u(rng)}, {"y", u(rng)}}}}});
+          if (!r.contains("result")) {
+            ++refused;
+            continue;
+          }
+          // A client sees its own versions grow.
+          if (r["result"]["version"].get<std::uint64_t>() <= last) ++backwards;
+          last = r["result"]["version"];
+          std::lock_guard<std::mutex> g(lock);
+          expected.insert(id);
+          if (i % 3 == 0) {
+            const std::string gone = "t" + std::to_string(t) + "-" + std::to_string(i / 2);
+            if (call(s, "destinations.remove", {{"mission", "m1"}, {"ids", {gone}}})
+                    .contains("result"))
+              expected.erase(gone);
+          }
+          if (i % 10 == 0) {
+            call(s, "uavs.update",
+                 {{"mission", "m1"},
+                  {"uav", {{"id", "u1"}, {"x", u(rng)}, {"y", u(rng)}, {"heading", 0.5}}}});
+          }
+        }
+      });
+    }
+    for (auto& c : clients)
+      c.join();
+    optimiser.stop();
+    CHECK(refused == 0);
+    CHECK(backwards == 0);
+    const json r = call(s, "routes.get", {{"mission", "m1"}})["result"];
+    std::set<std::string> served;
+    for (const auto& route : r["routes"])
+      for (const auto& d : route["sequence"])
+        served.insert(d.get<std::string>());
+    CHECK(served == expected);
+    CHECK(call(s, "mission.verify", {{"mission", "m1"}})["result"]["ok"] == true);
+  }
+  // And the store has every one of them.
+  SqliteStore store(dir, false);
+  Service s(&store);
+  s.open_store();
+  s.restore_all();
+  const json r = call(s, "routes.get", {{"mission", "m1"}})["result"];
+  std::set<std::string> restored;
+  for (const auto& route : r["routes"])
+    for (const auto& d : route["sequence"])
+      restored.insert(d.get<std::string>());
+  CHECK(restored == expected);
+  std::filesystem::remove_all(dir);
 }

@@ -47,6 +47,17 @@ void fill(Service& s) {
   }
 }
 
+json restarted(json e) {
+  e["version"] = e["version"].get<std::uint64_t>() + 1;
+  return e;
+}
+
+std::map<std::string, json> restarted(std::map<std::string, json> m) {
+  for (auto& [name, e] : m)
+    e = restarted(e);
+  return m;
+}
+
 json essence(Service& s, const std::string& name) {
   const json r = call(s, "routes.get", {{"mission", name}})["result"];
   std::set<std::string> dests;
@@ -85,7 +96,7 @@ void check_restored_mission_is_stored(const StoreOpener& open) {
       before[name] = essence(s, name);
   }
   std::vector<RestoreReport> reports;
-  CHECK(restart(open, &reports) == before);
+  CHECK(restart(open, &reports) == restarted(before));
   REQUIRE(reports.size() == 3);
   for (const auto& r : reports) {
     CHECK(r.ok);
@@ -108,7 +119,7 @@ void check_versions_grow_across_restart(const StoreOpener& open) {
   Service s(store.get());
   s.open_store();
   s.restore_all();
-  CHECK(call(s, "routes.get", {{"mission", "alpha"}})["result"]["version"].get<std::uint64_t>() >=
+  CHECK(call(s, "routes.get", {{"mission", "alpha"}})["result"]["version"].get<std::uint64_t>() >
         served);
   const json r =
       call(s, "destinations.add",
@@ -151,7 +162,7 @@ void check_deleted_mission_stays_deleted(const StoreOpener& open) {
   }
   // After the restart, exactly what was live: nothing of an earlier
   // incarnation comes back.
-  CHECK(restart(open) == live);
+  CHECK(restart(open) == restarted(live));
 }
 
 }  // namespace uavroute::test

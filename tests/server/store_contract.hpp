@@ -29,6 +29,11 @@ void fill(server::Service& s);
 /// What a restored mission must equal: its version, its destinations, its
 /// certificate (served routes are improved on a time budget).
 json essence(server::Service& s, const std::string& name);
+/// The essence a restart gives back for a mission of essence `e`: the same
+/// state, published as the next version (a restart serves its restored
+/// routes under a version of their own, docs/storage.md "Versions").
+json restarted(json e);
+std::map<std::string, json> restarted(std::map<std::string, json> m);
 /// Every mission of a service restarted on the store.
 std::map<std::string, json> restart(const StoreOpener& open,
                                     std::vector<server::RestoreReport>* reports = nullptr);

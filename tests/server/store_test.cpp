@@ -243,7 +243,7 @@ TEST_CASE("store: a store of the first format is converted once", "[server][stor
     log("destinations.remove", {{"mission", "old"}, {"ids", {"d3"}}});
     expected = essence(reference, "old");
   }
-  CHECK(restart(dir).at("old") == expected);
-  CHECK(restart(dir).at("old") == expected);  // and again, from the typed records
+  CHECK(restart(dir).at("old") == test::restarted(expected));
+  CHECK(restart(dir).at("old") == test::restarted(expected));  // and again, from the typed records
   fs::remove_all(dir);
 }

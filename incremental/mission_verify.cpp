@@ -1,0 +1,111 @@
+// Mission::verify: the incremental state against a from-scratch rebuild.
+#include <chrono>
+#include <cmath>
+
+#include "core/tour.hpp"
+#include "incremental/mission.hpp"
+
+namespace uavroute {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+bool close(Length a, Length b) {
+  return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b));
+}
+
+}  // namespace
+
+VerifyReport Mission::verify() {
+  VerifyReport r;
+  auto t0 = Clock::now();
+  const SpanningTree mine = forest_.forest();
+  r.incremental_weight = forest_.weight();
+  r.served_cost = cost();
+  r.incremental_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  const std::size_t n = forest_.slot_count();
+  const std::vector<Edge> rebuilt = forest_.rebuilt_forest().edges;
+  for (const Edge& e : rebuilt)
+    r.rebuilt_weight += e.w;
+  r.edges_match = rebuilt.size() == mine.edges.size();
+  for (std::size_t i = 0; r.edges_match && i < rebuilt.size(); ++i)
+    r.edges_match = rebuilt[i].u == mine.edges[i].u && rebuilt[i].v == mine.edges[i].v;
+  r.weight_match = close(r.incremental_weight, r.rebuilt_weight);
+  // MVA's routes on the rebuilt forest, compared both ways with the cached
+  // ones: the same sequence, the same length.
+  r.allocation_match = true;
+  r.mva_cache_match = true;
+  r.plan_flown_match = true;
+  std::vector<int> served(n, 0);
+  for (const std::string& id : uav_order_) {
+    const UavState& u = uav_by_id_.at(id);
+    const Tour order = tree_preorder(n, rebuilt, u.vertex);
+    MvaRoute fresh;
+    Pose pose = u.uav.pose;
+    for (std::size_t i = 1; i < order.size(); ++i) {
+      fresh.sequence.push_back(order[i]);
+      fresh.legs.push_back(fly_free(pose, forest_.position(order[i]), u.uav.turn_radius, order[i]));
+      if (forest_.owner(order[i]) != u.vertex) r.allocation_match = false;
+    }
+    fresh.legs.push_back(fly_free(pose, u.uav.home_pose().point(), u.uav.turn_radius, kNoVertex));
+    for (const Leg& l : fresh.legs)
+      fresh.length += l.length;
+    r.mva_cost += fresh.length;
+    if (fresh.sequence != u.mva.sequence || !close(u.mva.length, fresh.length)) {
+      r.mva_cache_match = false;
+      r.detail += "cached MVA route of " + id + " differs from a fresh one; ";
+    }
+    // The served route, flown again from its order and headings.
+    PlanRoute again{u.plan.stops, {}, 0.0};
+    std::vector<Angle> headings;
+    for (std::size_t i = 0; i < u.plan.stops.size(); ++i)
+      headings.push_back(u.plan.legs[i].arrival_heading);
+    flyer(u).fly(again, headings);
+    bool flown = again.legs.size() == u.plan.legs.size() && close(again.length, u.plan.length);
+    for (std::size_t i = 0; flown && i < again.legs.size(); ++i)
+      flown = close(again.legs[i].length, u.plan.legs[i].length) &&
+              again.legs[i].to == u.plan.legs[i].to;
+    if (!flown) {
+      r.plan_flown_match = false;
+      r.detail += "served route of " + id + " differs from a fresh flight of it; ";
+    }
+    for (VertexId v : u.plan.stops) {
+      if (v < n) ++served[v];
+      if (v >= plan_owner_.size() || plan_owner_[v] != u.slot) r.plan_flown_match = false;
+    }
+  }
+  r.rebuild_ms = ms_since(t0);
+  r.served_within_mva = r.served_cost <= r.mva_cost + 1e-9 * std::max(1.0, r.mva_cost);
+  r.destinations_once = true;
+  std::size_t total_served = 0;
+  for (int c : served)
+    total_served += static_cast<std::size_t>(c);
+  for (const auto& [id, d] : dest_by_id_)
+    r.destinations_once = r.destinations_once && served[d.vertex] == 1;
+  r.destinations_once = r.destinations_once && total_served == dest_by_id_.size();
+  r.bound_within_cost = lower_bound() <= r.served_cost + 1e-9 * std::max(1.0, r.served_cost);
+  r.ok = r.edges_match && r.weight_match && r.allocation_match && r.mva_cache_match &&
+         r.plan_flown_match && r.served_within_mva && r.destinations_once && r.bound_within_cost;
+  if (!r.ok) {
+    r.detail += std::string(r.edges_match ? "" : "edges differ; ") +
+                (r.weight_match ? "" : "weights differ; ") +
+                (r.allocation_match ? "" : "allocation differs; ") +
+                (r.mva_cache_match ? "" : "cached MVA routes differ; ") +
+                (r.plan_flown_match ? "" : "served legs differ from their flight; ") +
+                (r.served_within_mva ? "" : "served cost above MVA; ") +
+                (r.destinations_once ? "" : "a destination is not in exactly one route; ") +
+                (r.bound_within_cost ? "" : "lower bound above the served cost; ");
+    rebuild_from_scratch();
+    r.replaced = true;
+  }
+  return r;
+}
+
+}  // namespace uavroute

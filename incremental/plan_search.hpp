@@ -1,0 +1,34 @@
+// The optimiser (core/optimiser.hpp) on a copy of a mission's plan: what
+// Mission::improve runs under the mission's lock, and what the server's
+// background optimiser runs without it (taking the job under the lock and
+// handing the result back with Mission::apply_plan).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "incremental/mission.hpp"
+
+namespace uavroute {
+
+struct PlanSearchOptions {
+  double seconds = 0.05;  // wall-clock budget
+  std::uint64_t iterations = static_cast<std::uint64_t>(-1);
+  std::uint64_t seed = 1;
+  int headings = 16;                        // per destination, for the heading DP
+  double temperature = 0.1;                 // warm starts: a cool annealing
+  const std::atomic<bool>* stop = nullptr;  // raised by another thread: stop now
+};
+
+struct PlanSearchResult {
+  std::vector<std::vector<std::uint32_t>> routes;  // by destination index, per vehicle
+  std::vector<std::vector<Angle>> headings;        // arrival headings at each stop
+  Length cost = 0.0;                               // as the optimiser flew it
+  bool improved = false;                           // shorter than the job's plan
+};
+
+/// Searches from the job's plan; never returns a plan longer than it.
+PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& options);
+
+}  // namespace uavroute
