@@ -7,6 +7,7 @@ target_link_libraries(uavroute_incremental_cgal PRIVATE CGAL::CGAL Eigen3::Eigen
 target_compile_features(uavroute_incremental_cgal PRIVATE cxx_std_20)
 add_library(uavroute_incremental STATIC
   commands.cpp
+  forest_remove.cpp
   mission.cpp
   mission_plan.cpp
   mission_snapshot.cpp

@@ -5,7 +5,6 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
-#include <deque>
 #include <limits>
 #include <numeric>
 
@@ -223,123 +222,28 @@ VertexId IncrementalForest::insert(Point p, bool is_uav) {
   return z;
 }
 
-void IncrementalForest::remove(VertexId v) {
-  if (v == kRoot || !alive(v)) throw Error(Errc::unknown_id, "vertex", "not in the forest");
-  if (slots_[v].uav && uavs_ == 1 && destinations_ > 0) {
-    throw Error(Errc::infeasible, "uavs", "the last UAV cannot leave while destinations remain");
-  }
-  touched_.clear();
-  const std::vector<VertexId> nbrs = slots_[v].adj;
-  for (VertexId w : nbrs)
-    unlink(v, w);
-  slots_[v].alive = false;
-  geo_->drop(v);
-  (slots_[v].uav ? uavs_ : destinations_)--;
-  const VertexId v_parent = slots_[v].parent;
-  if (nbrs.size() <= 1) {
-    // A leaf (only its parent), or a lone UAV: nothing hangs from it.
-    return;
-  }
-  // Label the pieces by breadth-first searches taking turns, one vertex at
-  // a time, until a single piece is still growing: that one is the largest
-  // (or as large as any), and it is never walked to its end.
-  const std::size_t d = nbrs.size();
-  std::vector<std::vector<VertexId>> members(d);
-  std::vector<std::deque<std::pair<VertexId, VertexId>>> frontier(d);  // (vertex, came from)
-  for (std::size_t i = 0; i < d; ++i)
-    frontier[i].emplace_back(nbrs[i], v);
-  std::size_t growing = d;
-  while (growing > 1) {
-    for (std::size_t i = 0; i < d && growing > 1; ++i) {
-      if (frontier[i].empty()) continue;
-      const auto [x, from] = frontier[i].front();
-      frontier[i].pop_front();
-      members[i].push_back(x);
-      for (VertexId y : slots_[x].adj) {
-        if (y != from) frontier[i].emplace_back(y, x);
-      }
-      if (frontier[i].empty()) --growing;
-    }
-  }
-  std::size_t large = d;
-  for (std::size_t i = 0; i < d; ++i) {
-    if (!frontier[i].empty()) large = i;
-  }
-  // Labels of the finished pieces, in a sorted side table (marks say which
-  // slots have one); unmarked vertices belong to the large piece.
-  ++stamp_;
-  std::vector<std::pair<VertexId, std::size_t>> labelled;
-  for (std::size_t i = 0; i < d; ++i) {
-    if (i == large) continue;
-    for (VertexId x : members[i]) {
-      mark_[x] = stamp_;
-      labelled.emplace_back(x, i);
-    }
-  }
-  std::sort(labelled.begin(), labelled.end());
-  auto label_of = [&](VertexId x) -> std::size_t {
-    if (mark_[x] != stamp_) return large;
-    return std::lower_bound(labelled.begin(), labelled.end(), std::make_pair(x, std::size_t{0}))
-        ->second;
-  };
-  // Candidate edges between pieces: Delaunay neighbours of labelled vertices.
+std::vector<Edge> IncrementalForest::piece_candidates(const Pieces& pieces) const {
+  // Delaunay neighbours of labelled vertices in another piece.
   std::vector<Edge> cand;
-  for (const auto& item : labelled) {
+  for (const auto& item : pieces.labelled) {
     // Named copies: lambdas cannot capture structured bindings before C++20
     // compilers caught up (clang 14).
     const VertexId x = item.first;
     const std::size_t lx = item.second;
     if (x == kRoot) continue;
     geo_->for_each_candidate(x, [&](VertexId y) {
-      if (!slots_[y].alive || label_of(y) == lx) return;
+      if (!slots_[y].alive || piece_of(pieces, y) == lx) return;
       const Edge e = edge(x, y);
       if (e.w < kInf) cand.push_back(e);
     });
   }
-  std::sort(cand.begin(), cand.end(), lighter);
-  std::vector<std::size_t> uf(d);
-  std::iota(uf.begin(), uf.end(), std::size_t{0});
-  auto find = [&](std::size_t a) {
-    while (uf[a] != a)
-      a = uf[a] = uf[uf[a]];
-    return a;
-  };
-  std::vector<Edge> chosen;
-  for (const Edge& e : cand) {
-    const std::size_t a = find(label_of(e.u));
-    const std::size_t b = find(label_of(e.v));
-    if (a == b) continue;
-    uf[a] = b;
-    chosen.push_back(e);
-    if (chosen.size() == d - 1) break;
-  }
-  if (chosen.size() != d - 1) {
-    throw Error(Errc::infeasible, "vertex", "the pieces left behind cannot be reconnected");
-  }
-  for (const Edge& e : chosen)
-    link(e.u, e.v);
-  // Re-hang every piece from the root's side. The root's piece is the one
-  // holding v's parent; the others were hanging from v, their tops being
-  // v's children.
-  const std::size_t root_piece = label_of(v_parent == kNoVertex ? kRoot : v_parent);
-  std::vector<VertexId> top(d, kNoVertex);
-  for (std::size_t i = 0; i < d; ++i) {
-    if (nbrs[i] != v_parent) top[i] = nbrs[i];
-  }
-  std::vector<char> hung(d, 0);
-  hung[root_piece] = 1;
-  for (std::size_t round = 0; round + 1 < d; ++round) {
-    for (const Edge& e : chosen) {
-      const std::size_t a = label_of(e.u);
-      const std::size_t b = label_of(e.v);
-      if (hung[a] == hung[b]) continue;
-      const VertexId from = hung[a] ? e.u : e.v;  // already hanging from the root
-      const VertexId to = hung[a] ? e.v : e.u;
-      const std::size_t piece = hung[a] ? b : a;
-      rehang(to, from, top[piece]);
-      hung[piece] = 1;
-    }
-  }
+  return cand;
+}
+
+void IncrementalForest::drop_vertex(VertexId v) {
+  slots_[v].alive = false;
+  geo_->drop(v);
+  (slots_[v].uav ? uavs_ : destinations_)--;
 }
 
 namespace {

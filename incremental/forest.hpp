@@ -29,6 +29,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/mst.hpp"
@@ -117,6 +118,19 @@ class IncrementalForest {
   // Adds edge (z, w) if it is lighter than the heaviest on the cycle it
   // closes, dropping that one.
   void offer_edge(VertexId z, VertexId w);
+
+  // What remove() works with (forest_remove.cpp): the pieces left behind.
+  struct Pieces {
+    std::size_t large = 0;  // the piece never walked to its end: unlabelled
+    std::vector<std::pair<VertexId, std::size_t>> labelled;  // (vertex, piece), sorted
+  };
+  void drop_vertex(VertexId v);
+  Pieces label_pieces(VertexId v, const std::vector<VertexId>& nbrs);
+  std::size_t piece_of(const Pieces& pieces, VertexId x) const;
+  // Edges of the geometry between different pieces (forest.cpp).
+  std::vector<Edge> piece_candidates(const Pieces& pieces) const;
+  void rehang_pieces(const Pieces& pieces, VertexId v_parent, const std::vector<VertexId>& nbrs,
+                     const std::vector<Edge>& chosen);
 
   std::vector<Slot> slots_;
   std::unique_ptr<Geometry> geo_;

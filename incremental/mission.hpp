@@ -231,6 +231,10 @@ class Mission {
   // Serves MVA's routes when the plan has become longer in total.
   void plan_within_mva(std::vector<std::string>& changed);
 
+  // One UAV's routes against the rebuilt forest (mission_verify.cpp): its
+  // MVA route flown afresh, its served route flown again, its stops counted.
+  void verify_uav(const UavState& u, const std::vector<Edge>& rebuilt, VerifyReport& r,
+                  std::vector<int>& served) const;
   void compact_if_sparse();
   void rebuild_from_scratch();
 

@@ -21,6 +21,46 @@ bool close(Length a, Length b) {
 
 }  // namespace
 
+void Mission::verify_uav(const UavState& u, const std::vector<Edge>& rebuilt, VerifyReport& r,
+                         std::vector<int>& served) const {
+  const std::size_t n = forest_.slot_count();
+  const std::string& id = u.uav.id;
+  const Tour order = tree_preorder(n, rebuilt, u.vertex);
+  MvaRoute fresh;
+  Pose pose = u.uav.pose;
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    fresh.sequence.push_back(order[i]);
+    fresh.legs.push_back(fly_free(pose, forest_.position(order[i]), u.uav.turn_radius, order[i]));
+    if (forest_.owner(order[i]) != u.vertex) r.allocation_match = false;
+  }
+  fresh.legs.push_back(fly_free(pose, u.uav.home_pose().point(), u.uav.turn_radius, kNoVertex));
+  for (const Leg& l : fresh.legs)
+    fresh.length += l.length;
+  r.mva_cost += fresh.length;
+  if (fresh.sequence != u.mva.sequence || !close(u.mva.length, fresh.length)) {
+    r.mva_cache_match = false;
+    r.detail += "cached MVA route of " + id + " differs from a fresh one; ";
+  }
+  // The served route, flown again from its order and headings.
+  PlanRoute again{u.plan.stops, {}, 0.0};
+  std::vector<Angle> headings;
+  for (std::size_t i = 0; i < u.plan.stops.size(); ++i)
+    headings.push_back(u.plan.legs[i].arrival_heading);
+  flyer(u).fly(again, headings);
+  bool flown = again.legs.size() == u.plan.legs.size() && close(again.length, u.plan.length);
+  for (std::size_t i = 0; flown && i < again.legs.size(); ++i)
+    flown =
+        close(again.legs[i].length, u.plan.legs[i].length) && again.legs[i].to == u.plan.legs[i].to;
+  if (!flown) {
+    r.plan_flown_match = false;
+    r.detail += "served route of " + id + " differs from a fresh flight of it; ";
+  }
+  for (VertexId v : u.plan.stops) {
+    if (v < n) ++served[v];
+    if (v >= plan_owner_.size() || plan_owner_[v] != u.slot) r.plan_flown_match = false;
+  }
+}
+
 VerifyReport Mission::verify() {
   VerifyReport r;
   auto t0 = Clock::now();
@@ -45,41 +85,7 @@ VerifyReport Mission::verify() {
   r.plan_flown_match = true;
   std::vector<int> served(n, 0);
   for (const std::string& id : uav_order_) {
-    const UavState& u = uav_by_id_.at(id);
-    const Tour order = tree_preorder(n, rebuilt, u.vertex);
-    MvaRoute fresh;
-    Pose pose = u.uav.pose;
-    for (std::size_t i = 1; i < order.size(); ++i) {
-      fresh.sequence.push_back(order[i]);
-      fresh.legs.push_back(fly_free(pose, forest_.position(order[i]), u.uav.turn_radius, order[i]));
-      if (forest_.owner(order[i]) != u.vertex) r.allocation_match = false;
-    }
-    fresh.legs.push_back(fly_free(pose, u.uav.home_pose().point(), u.uav.turn_radius, kNoVertex));
-    for (const Leg& l : fresh.legs)
-      fresh.length += l.length;
-    r.mva_cost += fresh.length;
-    if (fresh.sequence != u.mva.sequence || !close(u.mva.length, fresh.length)) {
-      r.mva_cache_match = false;
-      r.detail += "cached MVA route of " + id + " differs from a fresh one; ";
-    }
-    // The served route, flown again from its order and headings.
-    PlanRoute again{u.plan.stops, {}, 0.0};
-    std::vector<Angle> headings;
-    for (std::size_t i = 0; i < u.plan.stops.size(); ++i)
-      headings.push_back(u.plan.legs[i].arrival_heading);
-    flyer(u).fly(again, headings);
-    bool flown = again.legs.size() == u.plan.legs.size() && close(again.length, u.plan.length);
-    for (std::size_t i = 0; flown && i < again.legs.size(); ++i)
-      flown = close(again.legs[i].length, u.plan.legs[i].length) &&
-              again.legs[i].to == u.plan.legs[i].to;
-    if (!flown) {
-      r.plan_flown_match = false;
-      r.detail += "served route of " + id + " differs from a fresh flight of it; ";
-    }
-    for (VertexId v : u.plan.stops) {
-      if (v < n) ++served[v];
-      if (v >= plan_owner_.size() || plan_owner_[v] != u.slot) r.plan_flown_match = false;
-    }
+    verify_uav(uav_by_id_.at(id), rebuilt, r, served);
   }
   r.rebuild_ms = ms_since(t0);
   r.served_within_mva = r.served_cost <= r.mva_cost + 1e-9 * std::max(1.0, r.mva_cost);
