@@ -58,6 +58,25 @@ if(UAVROUTE_WERROR)
   target_compile_options(uavroute_warnings INTERFACE -Werror)
 endif()
 
+# Layers the build enforces (docs/architecture.md). No library has the source
+# root on its include path: uavroute_layer(TARGET DIR) gives TARGET a
+# directory of the build tree that holds only a link named DIR to the source
+# directory DIR, so TARGET and what links it see "DIR/x.hpp" and nothing of
+# the layers it does not link. Tests, benchmarks and fuzzers link
+# uavroute_source_root instead, which sees everything.
+function(uavroute_layer target dir)
+  string(REPLACE "/" "_" name "${dir}")
+  set(root "${CMAKE_BINARY_DIR}/layers/${name}")
+  if(NOT EXISTS "${root}/${dir}")
+    get_filename_component(parent "${root}/${dir}" DIRECTORY)
+    file(MAKE_DIRECTORY "${parent}")
+    file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${dir}" "${root}/${dir}" SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC "${root}")
+endfunction()
+add_library(uavroute_source_root INTERFACE)
+target_include_directories(uavroute_source_root INTERFACE ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(core)
 add_subdirectory(incremental)
 add_subdirectory(server)

@@ -1,6 +1,6 @@
 # Google Benchmark targets. Benchmarks measure; tests never time anything.
 add_executable(dubins_bench dubins_bench.cpp)
-target_link_libraries(dubins_bench PRIVATE uavroute_core benchmark::benchmark uavroute_warnings)
+target_link_libraries(dubins_bench PRIVATE uavroute_core benchmark::benchmark uavroute_source_root uavroute_warnings)
 
 # uavroute-bench: the benchmarks of docs/benchmarks.md as commands.
 add_executable(uavroute-bench
@@ -14,16 +14,15 @@ add_executable(uavroute-bench
   live_bench.cpp
 )
 target_link_libraries(uavroute-bench PRIVATE uavroute_cli_support uavroute_core
-  uavroute_incremental uavroute_server uavroute_warnings)
+  uavroute_incremental uavroute_server uavroute_source_root uavroute_warnings)
 
 # The constrained forest of algorithm CF at mission scale (docs/benchmarks.md).
 add_executable(cf_bench cf_bench.cpp)
-target_link_libraries(cf_bench PRIVATE uavroute_core uavroute_warnings)
+target_link_libraries(cf_bench PRIVATE uavroute_core uavroute_source_root uavroute_warnings)
 
 # Several uavrouted on one PostgreSQL: failover and changes/s (docs/benchmarks.md).
 add_executable(cluster_bench cluster_bench.cpp)
-target_include_directories(cluster_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cluster_bench PRIVATE uavroute_client CLI11::CLI11 uavroute_warnings)
+target_link_libraries(cluster_bench PRIVATE uavroute_client CLI11::CLI11 uavroute_source_root uavroute_warnings)
 target_compile_definitions(cluster_bench PRIVATE UAVROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   UAVROUTED_BIN="$<TARGET_FILE:uavrouted>")
 add_dependencies(cluster_bench uavrouted)

@@ -1,5 +1,5 @@
 add_library(uavroute_client STATIC client/client.cpp client/failover.cpp)
-target_include_directories(uavroute_client PUBLIC ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_client clients)
 target_link_libraries(uavroute_client PUBLIC nlohmann_json::nlohmann_json Boost::headers
   OpenSSL::SSL OpenSSL::Crypto Threads::Threads PRIVATE uavroute_warnings)
 add_subdirectory(cli)

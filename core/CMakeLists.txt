@@ -51,11 +51,11 @@ set_source_files_properties(lemon_matching.cpp PROPERTIES COMPILE_OPTIONS "-std=
 # the one translation unit that includes CGAL is built apart, so the flag
 # stays off the hot geometry (Dubins, tours, local search).
 add_library(uavroute_core_cgal OBJECT delaunay.cpp)
-target_include_directories(uavroute_core_cgal PRIVATE ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_core_cgal core)
 target_link_libraries(uavroute_core_cgal PRIVATE CGAL::CGAL Eigen3::Eigen uavroute_warnings)
 target_compile_features(uavroute_core_cgal PRIVATE cxx_std_20)
 target_compile_options(uavroute_core_cgal PRIVATE -fno-math-errno)
-target_include_directories(uavroute_core PUBLIC ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_core core)
 target_link_libraries(uavroute_core
   PUBLIC Eigen3::Eigen
   PRIVATE uavroute_core_cgal lemon::lemon uavroute_warnings)

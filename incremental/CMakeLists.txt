@@ -2,7 +2,8 @@
 # The forest includes CGAL, which needs -frounding-math; like core's
 # Delaunay unit it is built apart so the flag stays off mission.cpp.
 add_library(uavroute_incremental_cgal OBJECT forest.cpp)
-target_include_directories(uavroute_incremental_cgal PRIVATE ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_incremental_cgal core)
+uavroute_layer(uavroute_incremental_cgal incremental)
 target_link_libraries(uavroute_incremental_cgal PRIVATE CGAL::CGAL Eigen3::Eigen uavroute_warnings)
 target_compile_features(uavroute_incremental_cgal PRIVATE cxx_std_20)
 add_library(uavroute_incremental STATIC
@@ -16,7 +17,7 @@ add_library(uavroute_incremental STATIC
   plan_route.cpp
   plan_search.cpp
 )
-target_include_directories(uavroute_incremental PUBLIC ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_incremental incremental)
 target_link_libraries(uavroute_incremental
   PUBLIC uavroute_core
   PRIVATE uavroute_incremental_cgal uavroute_warnings)

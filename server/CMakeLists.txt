@@ -7,7 +7,7 @@ add_subdirectory(protocol)
 
 # The metrics registry stands alone: every server component may count into it.
 add_library(uavroute_metrics STATIC metrics.cpp)
-target_include_directories(uavroute_metrics PUBLIC ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_metrics server)
 target_link_libraries(uavroute_metrics PUBLIC Threads::Threads PRIVATE uavroute_warnings)
 
 add_library(uavroute_server STATIC
@@ -28,7 +28,7 @@ add_library(uavroute_server STATIC
   plan_optimiser.cpp
   request_handler.cpp
 )
-target_include_directories(uavroute_server PUBLIC ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_server server)
 target_link_libraries(uavroute_server
   PUBLIC uavroute_protocol uavroute_incremental uavroute_metrics nlohmann_json::nlohmann_json
     SQLiteCpp spdlog::spdlog
@@ -52,7 +52,7 @@ add_library(uavroute_net STATIC
   tokens.cpp
   transport.cpp
 )
-target_include_directories(uavroute_net PUBLIC ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_net server)
 target_link_libraries(uavroute_net
   PUBLIC uavroute_server uavroute_metrics Boost::headers OpenSSL::SSL OpenSSL::Crypto
     spdlog::spdlog Threads::Threads

@@ -5,7 +5,7 @@ add_library(uavroute_oracles STATIC
   oracle/fleet_exact.cpp
   oracle/fleet.cpp
 )
-target_include_directories(uavroute_oracles PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(uavroute_oracles PUBLIC uavroute_source_root)
 target_link_libraries(uavroute_oracles PUBLIC uavroute_core PRIVATE uavroute_warnings)
 
 add_executable(uavroute_tests
@@ -48,7 +48,7 @@ add_executable(uavroute_tests
   server/net_units_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_server
-  uavroute_net uavroute_oracles
+  uavroute_net uavroute_oracles uavroute_source_root
   Catch2::Catch2
   uavroute_warnings)
 target_compile_definitions(uavroute_tests PRIVATE
@@ -57,7 +57,7 @@ catch_discover_tests(uavroute_tests)
 
 # A self-signed certificate for the Python client's TLS test.
 add_executable(make_test_certificate tools/make_test_certificate.cpp server/test_certificate.cpp)
-target_include_directories(make_test_certificate PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(make_test_certificate PRIVATE uavroute_source_root)
 target_link_libraries(make_test_certificate PRIVATE OpenSSL::Crypto uavroute_warnings)
 
 # Regenerates tests/data/dubins_reference.tsv from the geometric oracle.
@@ -78,7 +78,7 @@ add_test(NAME cli.solve COMMAND ${CMAKE_COMMAND}
 add_executable(uavroute_e2e_tests test_main.cpp server/e2e_test.cpp server/e2e_store_test.cpp
   server/limits_e2e_test.cpp server/auth_e2e_test.cpp
   server/server_process.cpp server/test_certificate.cpp)
-target_link_libraries(uavroute_e2e_tests PRIVATE uavroute_client SQLiteCpp OpenSSL::Crypto
+target_link_libraries(uavroute_e2e_tests PRIVATE uavroute_client uavroute_source_root SQLiteCpp OpenSSL::Crypto
   Catch2::Catch2
   uavroute_warnings)
 target_compile_definitions(uavroute_e2e_tests PRIVATE
@@ -103,6 +103,8 @@ add_test(NAME cli.python_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/py
 add_test(NAME python.client COMMAND ${UAVROUTE_PYTHON}
   ${CMAKE_CURRENT_SOURCE_DIR}/server/python_client_test.py $<TARGET_FILE:uavrouted>
   ${PROJECT_SOURCE_DIR}/clients/python $<TARGET_FILE:make_test_certificate>)
+
+add_subdirectory(layers)
 
 if(UAVROUTE_FUZZ)
   add_subdirectory(fuzz)

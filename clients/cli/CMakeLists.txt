@@ -8,7 +8,7 @@ add_library(uavroute_cli_support STATIC
   route_table.cpp
   tsplib.cpp
 )
-target_include_directories(uavroute_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_cli_support clients)
 target_link_libraries(uavroute_cli_support
   PUBLIC uavroute_core uavroute_client uavroute_protocol nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE uavroute_warnings)

@@ -8,7 +8,7 @@ add_library(uavroute_protocol STATIC
   values_json.cpp
   methods.cpp
 )
-target_include_directories(uavroute_protocol PUBLIC ${PROJECT_SOURCE_DIR})
+uavroute_layer(uavroute_protocol server/protocol)
 target_link_libraries(uavroute_protocol
   PUBLIC uavroute_incremental nlohmann_json::nlohmann_json
   PRIVATE uavroute_warnings)
