@@ -104,6 +104,9 @@ add_test(NAME python.client COMMAND ${UAVROUTE_PYTHON}
   ${CMAKE_CURRENT_SOURCE_DIR}/server/python_client_test.py $<TARGET_FILE:uavrouted>
   ${PROJECT_SOURCE_DIR}/clients/python $<TARGET_FILE:make_test_certificate>)
 
+add_test(NAME schema.problem COMMAND ${UAVROUTE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/schema_test.py
+  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:uavroute>)
+
 add_subdirectory(layers)
 
 if(UAVROUTE_FUZZ)

@@ -12,6 +12,7 @@ UAVROUTE_PACKAGES=(
   python3-venv
   python3-setuptools
   python3-wheel
+  python3-jsonschema
   libeigen3-dev
   libboost-dev
   libcli11-dev
