@@ -4,4 +4,6 @@
 // of a layer the design forbids it must not (docs/architecture.md).
 #include UAVROUTE_PROBE_HEADER
 
-int uavroute_layer_probe() { return 0; }
+int uavroute_layer_probe() {
+  return 0;
+}
