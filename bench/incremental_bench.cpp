@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench/bench_support.hpp"
+#include "core/best.hpp"
 #include "core/routing.hpp"
 #include "incremental/mission.hpp"
 
@@ -25,7 +26,10 @@ constexpr const char* kDescription =
     "forest, allocation, affected routes) against a from-scratch geometric MST\n"
     "forest (Delaunay + Kruskal) of the same state, about 100 times through the\n"
     "stream. Prints medians and p99, peak memory, the verification at the end and\n"
-    "last 'speedup: X' (full median / incremental median).";
+    "'speedup: X' (full median / incremental median). The changes maintain the\n"
+    "served plan (the engine's repairs; the server's optimiser is not running).\n"
+    "Last, `best` from scratch with solve's defaults on the final state, once:\n"
+    "'best from scratch: T ms, Y x the incremental median'.";
 
 struct Options {
   std::size_t destinations = 10000;
@@ -124,6 +128,12 @@ int run(const Options& o) {
               check.ok ? "ok" : check.detail.c_str(), check.incremental_weight,
               check.rebuilt_weight);
   std::printf("speedup: %.1f\n", quantile(t.full_us, 0.5) / std::max(quantile(all, 0.5), 1e-9));
+  const auto t_best = Clock::now();
+  const Solution best = solve_best(mission.problem());
+  const double best_us = us_since(t_best);
+  std::printf("best from scratch: %.0f ms (cost %.0f, served %.0f), %.0f x the incremental median\n",
+              best_us / 1000.0, best.cost, mission.cost(),
+              best_us / std::max(quantile(all, 0.5), 1e-9));
   return check.ok ? cli::kOk : cli::kFailed;
 }
 

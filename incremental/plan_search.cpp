@@ -13,7 +13,6 @@ PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& option
     v.start = u.pose;
     v.end = u.home_pose().point();
     v.turn_radius = u.turn_radius;
-    v.start_heading = true;
     vehicles.push_back(v);
   }
   const SearchInstance instance(std::move(vehicles), job.points);
