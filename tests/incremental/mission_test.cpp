@@ -127,93 +127,117 @@ TEST_CASE("mission: failed changes leave the state exactly as it was", "[increme
 namespace {
 
 // 2,000 random changes of every kind on a small mission, verified after each.
-void mixed_changes(int variant, bool improving) {
-  {
-    std::mt19937_64 rng(500 + variant);
-    std::uniform_real_distribution<double> u(0.0, 2000.0);
-    std::uniform_real_distribution<double> h(-kPi, kPi);
-    std::uniform_int_distribution<int> op(0, 99);
-    Mission m;
-    int next_id = 0;
-    std::vector<std::string> dests;
-    std::vector<std::string> uavs;
-    auto point = [&]() -> Point {
-      switch (variant) {
-        case 1:  // duplicates: a coarse grid
-          return {std::floor(u(rng) / 250) * 250, std::floor(u(rng) / 250) * 250};
-        case 2: {  // collinear
-          const double x = u(rng);
-          return {x, 0.3 * x - 40};
-        }
-        case 3: {  // on a circle
-          const double a = u(rng) / 2000.0 * kTwoPi;
-          return {1000 + 700 * std::cos(a), 1000 + 700 * std::sin(a)};
-        }
-        default:
-          return {u(rng), u(rng)};
-      }
-    };
-    // Variant 4: one UAV only; variant 5: more UAVs than destinations.
-    const int max_uavs = variant == 4 ? 1 : 8;
-    const int max_dests = variant == 5 ? 4 : 60;
+class MixedStream {
+ public:
+  explicit MixedStream(int variant) : variant_(variant), rng_(500 + variant) {}
+
+  void run(bool improving) {
     for (int step = 0; step < 2000; ++step) {
-      const int o = op(rng);
-      INFO("variant " << variant << " step " << step << " op " << o);
-      if (uavs.empty() || (o < 6 && static_cast<int>(uavs.size()) < max_uavs)) {
-        const Point p = point();
-        const std::string id = "u" + std::to_string(next_id++);
-        const double r = std::uniform_real_distribution<double>(0.0, 40.0)(rng);
-        m.add_uav({id, {p.x, p.y, h(rng)}, step % 7 == 0 ? 0.0 : r, 0.0, std::nullopt});
-        uavs.push_back(id);
-      } else if (o < 40 && static_cast<int>(dests.size()) < max_dests) {
-        std::vector<Destination> batch;
-        const int k = o < 10 ? 5 : 1;
-        for (int i = 0; i < k; ++i) {
-          batch.push_back({"d" + std::to_string(next_id++), point()});
-          dests.push_back(batch.back().id);
-        }
-        m.add_destinations(batch);
-      } else if (o < 65 && !dests.empty()) {
-        // Remove one, or a whole cluster of several at once.
-        std::vector<std::string> gone;
-        const std::size_t k = o < 50 ? 1 : std::min<std::size_t>(dests.size(), 4);
-        for (std::size_t i = 0; i < k; ++i) {
-          const std::size_t j =
-              std::uniform_int_distribution<std::size_t>(0, dests.size() - 1)(rng);
-          gone.push_back(dests[j]);
-          dests.erase(dests.begin() + static_cast<std::ptrdiff_t>(j));
-        }
-        m.remove_destinations(gone);
-      } else if (o < 85) {
-        // A pose report: near (coalesced) or far, sometimes with visits.
-        const std::string id =
-            uavs[std::uniform_int_distribution<std::size_t>(0, uavs.size() - 1)(rng)];
-        const Point p = o < 75 ? point() : Point{0.1 * u(rng) / 2000.0, 0.1};
-        std::vector<std::string> visited;
-        if (o % 3 == 0 && !dests.empty()) {
-          visited.push_back(dests.back());
-          dests.pop_back();
-        }
-        m.update_uav(id, {p.x, p.y, h(rng)}, visited);
-      } else if (o < 92 && uavs.size() > 1) {
-        const std::size_t j = std::uniform_int_distribution<std::size_t>(0, uavs.size() - 1)(rng);
-        m.remove_uav(uavs[j]);
-        uavs.erase(uavs.begin() + static_cast<std::ptrdiff_t>(j));
-      } else {
-        const Point p = point();
-        m.set_home(uavs[0], {p.x, p.y, h(rng)});
-      }
-      check_state(m);
+      const int o = op_(rng_);
+      INFO("variant " << variant_ << " step " << step << " op " << o);
+      change(step, o);
+      check_state(m_);
       if (improving && step % 40 == 0) {
         // The optimiser, which may move destinations between UAVs; every
         // later change repairs that plan, which must stay consistent.
-        const double before = m.cost();
-        m.improve(4.0, 6);
-        CHECK(m.cost() <= before + 1e-9);
-        check_state(m);
+        const double before = m_.cost();
+        m_.improve(4.0, 6);
+        CHECK(m_.cost() <= before + 1e-9);
+        check_state(m_);
       }
     }
   }
+
+ private:
+  Point point() {
+    switch (variant_) {
+      case 1:  // duplicates: a coarse grid
+        return {std::floor(u_(rng_) / 250) * 250, std::floor(u_(rng_) / 250) * 250};
+      case 2: {  // collinear
+        const double x = u_(rng_);
+        return {x, 0.3 * x - 40};
+      }
+      case 3: {  // on a circle
+        const double a = u_(rng_) / 2000.0 * kTwoPi;
+        return {1000 + 700 * std::cos(a), 1000 + 700 * std::sin(a)};
+      }
+      default:
+        return {u_(rng_), u_(rng_)};
+    }
+  }
+
+  std::size_t any(std::size_t n) {
+    return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_);
+  }
+
+  void change(int step, int o) {
+    // Variant 4: one UAV only; variant 5: more UAVs than destinations.
+    const int max_uavs = variant_ == 4 ? 1 : 8;
+    const int max_dests = variant_ == 5 ? 4 : 60;
+    if (uavs_.empty() || (o < 6 && static_cast<int>(uavs_.size()) < max_uavs)) {
+      add_uav(step);
+    } else if (o < 40 && static_cast<int>(dests_.size()) < max_dests) {
+      std::vector<Destination> batch;
+      for (int i = 0; i < (o < 10 ? 5 : 1); ++i) {
+        batch.push_back({"d" + std::to_string(next_id_++), point()});
+        dests_.push_back(batch.back().id);
+      }
+      m_.add_destinations(batch);
+    } else if (o < 65 && !dests_.empty()) {
+      // Remove one, or a whole cluster of several at once.
+      std::vector<std::string> gone;
+      const std::size_t k = o < 50 ? 1 : std::min<std::size_t>(dests_.size(), 4);
+      for (std::size_t i = 0; i < k; ++i) {
+        const std::size_t j = any(dests_.size());
+        gone.push_back(dests_[j]);
+        dests_.erase(dests_.begin() + static_cast<std::ptrdiff_t>(j));
+      }
+      m_.remove_destinations(gone);
+    } else if (o < 85) {
+      report_pose(o);
+    } else if (o < 92 && uavs_.size() > 1) {
+      const std::size_t j = any(uavs_.size());
+      m_.remove_uav(uavs_[j]);
+      uavs_.erase(uavs_.begin() + static_cast<std::ptrdiff_t>(j));
+    } else {
+      const Point p = point();
+      m_.set_home(uavs_[0], {p.x, p.y, h_(rng_)});
+    }
+  }
+
+  void add_uav(int step) {
+    const Point p = point();
+    const std::string id = "u" + std::to_string(next_id_++);
+    const double r = std::uniform_real_distribution<double>(0.0, 40.0)(rng_);
+    m_.add_uav({id, {p.x, p.y, h_(rng_)}, step % 7 == 0 ? 0.0 : r, 0.0, std::nullopt});
+    uavs_.push_back(id);
+  }
+
+  // A pose report: near (coalesced) or far, sometimes with visits.
+  void report_pose(int o) {
+    const std::string id = uavs_[any(uavs_.size())];
+    const Point p = o < 75 ? point() : Point{0.1 * u_(rng_) / 2000.0, 0.1};
+    std::vector<std::string> visited;
+    if (o % 3 == 0 && !dests_.empty()) {
+      visited.push_back(dests_.back());
+      dests_.pop_back();
+    }
+    m_.update_uav(id, {p.x, p.y, h_(rng_)}, visited);
+  }
+
+  int variant_;
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> u_{0.0, 2000.0};
+  std::uniform_real_distribution<double> h_{-kPi, kPi};
+  std::uniform_int_distribution<int> op_{0, 99};
+  Mission m_;
+  int next_id_ = 0;
+  std::vector<std::string> dests_;
+  std::vector<std::string> uavs_;
+};
+
+void mixed_changes(int variant, bool improving) {
+  MixedStream(variant).run(improving);
 }
 
 }  // namespace
