@@ -131,9 +131,9 @@ int run(const Options& o) {
   const auto t_best = Clock::now();
   const Solution best = solve_best(mission.problem());
   const double best_us = us_since(t_best);
-  std::printf("best from scratch: %.0f ms (cost %.0f, served %.0f), %.0f x the incremental median\n",
-              best_us / 1000.0, best.cost, mission.cost(),
-              best_us / std::max(quantile(all, 0.5), 1e-9));
+  std::printf(
+      "best from scratch: %.0f ms (cost %.0f, served %.0f), %.0f x the incremental median\n",
+      best_us / 1000.0, best.cost, mission.cost(), best_us / std::max(quantile(all, 0.5), 1e-9));
   return check.ok ? cli::kOk : cli::kFailed;
 }
 
