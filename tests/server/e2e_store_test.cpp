@@ -77,7 +77,10 @@ TEST_CASE("e2e: hostile lines leave the server alive and unchanged", "[e2e][hard
     const json r = json::parse(raw_line(server.address(), bytes));
     CHECK(r.contains("error"));
   }
-  CHECK(c.call("routes.get", {{"mission", "m"}}) == before);
+  // The state is unchanged: the same destinations served (the optimiser may
+  // have published better routes for them meanwhile, under newer versions).
+  CHECK(served_destinations(c.call("routes.get", {{"mission", "m"}})) ==
+        served_destinations(before));
   CHECK(c.call("mission.verify", {{"mission", "m"}})["ok"] == true);
   server.stop(SIGTERM);
   // Nothing acknowledged made the store unrestartable.
