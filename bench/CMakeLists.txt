@@ -26,3 +26,11 @@ target_link_libraries(cluster_bench PRIVATE uavroute_client CLI11::CLI11 uavrout
 target_compile_definitions(cluster_bench PRIVATE UAVROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   UAVROUTED_BIN="$<TARGET_FILE:uavrouted>")
 add_dependencies(cluster_bench uavrouted)
+
+# Makespan, ranges and priorities against the exact fleet optimum of the
+# test oracles (docs/benchmarks.md); built with the tests, which own them.
+if(UAVROUTE_BUILD_TESTS)
+  add_executable(fleet_objective_bench fleet_objective_bench.cpp)
+  target_link_libraries(fleet_objective_bench PRIVATE uavroute_core uavroute_oracles
+    uavroute_warnings)
+endif()

@@ -42,6 +42,7 @@ add_library(uavroute_core STATIC
   optimiser.cpp
   dubins_moves.cpp
   best_search.cpp
+  fleet_best.cpp
 )
 # LEMON 1.3 needs std::allocator::construct, which C++20 removed: its one
 # translation unit is C++17 (the later -std flag wins).

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/fleet_best.hpp"
 #include "core/forest_bound.hpp"
 #include "core/optimiser.hpp"
 #include "core/routing.hpp"
@@ -25,6 +26,55 @@ StartPlan start_from(const Solution& s, std::size_t m) {
   return start;
 }
 
+Solution solution_of(const Problem& problem, const std::vector<Route>& flown,
+                     const std::vector<std::uint32_t>& unassigned) {
+  Solution s;
+  s.algorithm = "best";
+  s.objective = problem.objective;
+  for (Route route : flown) {
+    // A UAV with nothing to do and home where it is does not fly.
+    if (route.sequence.empty() && route.length == 0.0) continue;
+    const Uav& u = problem.uavs[route.uav];
+    route.range_short = route.sequence.empty() && u.max_length && route.length > *u.max_length;
+    s.routes.push_back(route);
+  }
+  set_times(problem, s.routes);
+  std::vector<std::uint32_t> out = unassigned;
+  std::sort(out.begin(), out.end());
+  for (std::uint32_t d : out)
+    s.unassigned.push_back({d, "range"});
+  s.cost = problem.objective == ObjectiveKind::makespan ? makespan(s.routes) : total_length(s.routes);
+  return s;
+}
+
+// The bound of the problem's objective (docs/algorithms.md): over every
+// destination some vehicle can reach, when the plan serves all of those;
+// otherwise (a choice between destinations was made) only what every plan
+// flies: each UAV's straight way home.
+double constrained_bound(const Problem& problem, const SearchInstance& inst,
+                         const std::vector<std::uint32_t>& unassigned, double all_bound) {
+  const std::vector<std::uint32_t> forced = unreachable(inst);
+  std::vector<char> served(inst.destinations(), 1);
+  for (std::uint32_t d : forced)
+    served[d] = 0;
+  const bool chosen = std::any_of(unassigned.begin(), unassigned.end(),
+                                  [&](std::uint32_t d) { return served[d] != 0; });
+  const bool mak = problem.objective == ObjectiveKind::makespan;
+  if (chosen) return mak ? makespan_bound(inst, std::vector<char>(inst.destinations(), 0), 0.0)
+                         : idle_length(inst);
+  double total = all_bound;
+  if (!forced.empty()) {  // the bound of the problem without the forced-out destinations
+    Problem reduced = problem;
+    reduced.destinations.clear();
+    for (std::uint32_t d = 0; d < inst.destinations(); ++d) {
+      if (served[d]) reduced.destinations.push_back(problem.destinations[d]);
+    }
+    total = solve_mva(reduced).lower_bound;
+  }
+  total = std::max(total, idle_length(inst));
+  return mak ? makespan_bound(inst, served, total) : total;
+}
+
 }  // namespace
 
 SearchInstance search_instance(const Problem& problem) {
@@ -34,12 +84,18 @@ SearchInstance search_instance(const Problem& problem) {
     v.start = u.pose;
     v.end = u.home_pose().point();
     v.turn_radius = u.turn_radius;
+    v.speed = u.speed;
+    if (u.max_length) v.max_length = *u.max_length;
     vehicles.push_back(v);
   }
   std::vector<Point> dests;
-  for (const Destination& d : problem.destinations)
+  std::vector<std::uint32_t> priorities;
+  for (const Destination& d : problem.destinations) {
     dests.push_back(d.at);
-  return SearchInstance(std::move(vehicles), std::move(dests));
+    priorities.push_back(d.priority);
+  }
+  return SearchInstance(std::move(vehicles), std::move(dests),
+                        Objective(problem.objective, std::move(priorities)));
 }
 
 Solution best_search(const Problem& problem, const BestSearchOptions& options) {
@@ -76,16 +132,23 @@ Solution best_search(const Problem& problem, const BestSearchOptions& options) {
   o.time_limit = limit > 0.0 ? std::max(1e-3, limit - spent) : 0.0;
   o.stop = options.stop;
   o.headings = options.headings;
-  const OptimiserResult r = optimise_plan(inst, start_from(chapter, m), o);
-  Solution s;
-  s.algorithm = "best";
-  for (const Route& route : r.routes) {
-    // A UAV with nothing to do and home where it is does not fly.
-    if (route.sequence.empty() && route.length == 0.0) continue;
-    s.routes.push_back(route);
+  if (!constrained(problem)) {
+    const OptimiserResult r = optimise_plan(inst, start_from(chapter, m), o);
+    Solution s = solution_of(problem, r.routes, {});
+    s.lower_bound = std::max(mva.lower_bound, bound.bound);
+    return s;
   }
-  s.cost = r.cost;
-  s.lower_bound = std::max(mva.lower_bound, bound.bound);
+  // Makespan or ranges: the chapter's routes start only when they keep
+  // every range and the objective is theirs; otherwise insertion by the
+  // objective spreads the work over the fleet.
+  StartPlan start = start_from(chapter, m);
+  if (problem.objective != ObjectiveKind::total || !start_within_ranges(inst, start)) {
+    start = insertion_start(inst);
+  }
+  OptimiserResult r = optimise_plan(inst, start, o);
+  fit_flown_ranges(inst, r.routes, r.unassigned, options.headings);
+  Solution s = solution_of(problem, r.routes, r.unassigned);
+  s.lower_bound = constrained_bound(problem, inst, r.unassigned, std::max(mva.lower_bound, bound.bound));
   return s;
 }
 

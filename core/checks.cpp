@@ -123,6 +123,29 @@ void check_turn_radius(double r, const std::string& field) {
   }
 }
 
+void check_speed(double speed, const std::string& field) {
+  if (!std::isfinite(speed)) throw Error(Errc::non_finite, field, "must be finite");
+  if (speed < limits::kMinSpeed || speed > limits::kMaxSpeed) {
+    throw Error(Errc::out_of_range, field,
+                "must be within [0.001, 1e4] m/s (got " + short_number(speed) + ")");
+  }
+}
+
+void check_range(double max_length, const std::string& field) {
+  if (!std::isfinite(max_length)) throw Error(Errc::non_finite, field, "must be finite");
+  if (max_length < 0.0 || max_length > limits::kMaxRange) {
+    throw Error(Errc::out_of_range, field,
+                "must be within [0, 1e12] m (got " + short_number(max_length) + ")");
+  }
+}
+
+void check_priority(unsigned long long priority, const std::string& field) {
+  if (priority > limits::kMaxPriority) {
+    throw Error(Errc::out_of_range, field,
+                "must be a whole number from 0 to " + std::to_string(limits::kMaxPriority));
+  }
+}
+
 void check_count(std::size_t n, std::size_t most, const std::string& field) {
   if (n > most) {
     throw Error(Errc::limit_exceeded, field,

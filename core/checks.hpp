@@ -26,6 +26,12 @@ void check_point(const Point& p, const std::string& field);
 void check_pose(const Pose& p, const std::string& field);
 /// 0, or within [limits::kMinTurnRadius, limits::kMaxTurnRadius].
 void check_turn_radius(double r, const std::string& field);
+/// A finite speed within [limits::kMinSpeed, limits::kMaxSpeed] (m/s).
+void check_speed(double speed, const std::string& field);
+/// A finite range (max_length) within [0, limits::kMaxRange] (m).
+void check_range(double max_length, const std::string& field);
+/// A priority of at most limits::kMaxPriority.
+void check_priority(unsigned long long priority, const std::string& field);
 /// A count of items no larger than `most` ("at most N").
 void check_count(std::size_t n, std::size_t most, const std::string& field);
 

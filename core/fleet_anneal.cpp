@@ -72,6 +72,10 @@ void anneal_fleet(FleetPlan& plan, SearchBudget& budget, SearchRandom& rng,
   }
   std::vector<std::vector<Node>> best = snapshot(plan);
   double best_cost = plan.cost(), current = best_cost;
+  // The priority left out (destinations that fit nowhere within the
+  // ranges): less is always better, whatever the cost.
+  const Objective& objective = inst.objective();
+  double best_lost = objective.priority_of(plan.unassigned()), current_lost = best_lost;
   const RuinRecreate rr(inst);
   std::uint64_t epoch = options.epoch;
   if (epoch == 0) {  // one cooling over a given iteration count, else 20 n and doubling
@@ -87,8 +91,13 @@ void anneal_fleet(FleetPlan& plan, SearchBudget& budget, SearchRandom& rng,
     const double t = t0 * std::pow(tf / t0, progress);
     plan.begin_trial();
     const std::vector<Node> removed = rr.ruin(plan, rng);
-    if (!rr.recreate(plan, rng).empty()) {
-      plan.rollback();  // some destination fits nowhere now: not a plan
+    const double lost = objective.priority_of(rr.recreate(plan, rng));
+    if (lost > current_lost) {
+      plan.rollback();  // more priority fits nowhere now than before
+    } else if (lost < current_lost) {
+      plan.commit();  // more served: taken whatever it costs
+      current_lost = lost, current = plan.cost();
+      if (lost < best_lost) best_lost = lost, best_cost = current, best = snapshot(plan);
     } else {
       // Local search only where it can make the step pay: when the
       // recreated plan already beats the current one (measured: as good
@@ -104,8 +113,8 @@ void anneal_fleet(FleetPlan& plan, SearchBudget& budget, SearchRandom& rng,
       if (t > 0.0 ? cost < current - t * std::log(u) : cost < current - eps) {
         plan.commit();
         current = cost;
-        if (cost < best_cost - eps) {
-          best_cost = cost;
+        if (cost < best_cost - eps || current_lost < best_lost) {
+          best_cost = cost, best_lost = current_lost;
           best = snapshot(plan);
         }
       } else {
@@ -124,6 +133,7 @@ void anneal_fleet(FleetPlan& plan, SearchBudget& budget, SearchRandom& rng,
         polish_route(plan, r, budget, rng, per_stop * plan.size(r));
       if (plan.cost() < best_cost - eps) best_cost = plan.cost(), best = snapshot(plan);
       current = plan.cost();
+      current_lost = best_lost;
     }
   }
   plan = FleetPlan(inst, best);

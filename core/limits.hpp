@@ -19,6 +19,13 @@ inline constexpr double kMinTurnRadius = 0.01;
 inline constexpr double kMaxTurnRadius = 1e5;
 /// SDTSP fixed cost per UAV (offline problems), in metres.
 inline constexpr double kMaxFixedCost = 1e9;
+/// A UAV's speed in m/s (time = length / speed).
+inline constexpr double kMinSpeed = 1e-3;
+inline constexpr double kMaxSpeed = 1e4;
+/// A UAV's range (max_length), in metres: 0 up to this.
+inline constexpr double kMaxRange = 1e12;
+/// A destination's priority: an integer from 0 to this.
+inline constexpr unsigned kMaxPriority = 1'000'000;
 /// Ids of UAVs and destinations: 1 to this many bytes of UTF-8, no control
 /// characters; "home" is reserved.
 inline constexpr std::size_t kMaxIdBytes = 128;

@@ -25,6 +25,14 @@ double total(const std::vector<Route>& routes) {
   return s;
 }
 
+// The objective's value of flown routes (one per vehicle).
+double value(const SearchInstance& inst, const std::vector<Route>& routes) {
+  std::vector<double> lengths;
+  for (const Route& r : routes)
+    lengths.push_back(r.length);
+  return inst.objective().value(lengths);
+}
+
 void check_start(const SearchInstance& inst, const StartPlan& start) {
   if (start.routes.size() != inst.vehicles()) {
     throw Error(Errc::invalid_argument, "routes", "one route per vehicle");
@@ -187,12 +195,13 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
     return true;
   };
   const bool start_ok = within_ranges(start_routes);
-  if (complete && (!(out.cost < out.start_cost) || (start_ok && !within_ranges(out.routes)))) {
+  const bool better = value(inst, out.routes) < value(inst, start_routes);
+  if (complete && (!better || (start_ok && !within_ranges(out.routes)))) {
     out.routes = start_routes;
     out.cost = out.start_cost;
   }
   out.unassigned = plan.unassigned();
-  out.improved = out.cost < out.start_cost || !complete;
+  out.improved = value(inst, out.routes) < value(inst, start_routes) || !complete;
   return out;
 }
 

@@ -73,7 +73,7 @@ struct OptimiserResult {
   double cost = 0.0;        // total flown length of `routes`
   double start_cost = 0.0;  // the start plan's, flown the same way
   std::uint64_t iterations = 0;
-  bool improved = false;  // cost < start_cost
+  bool improved = false;  // the objective's value below the start's
 };
 
 OptimiserResult optimise_plan(const SearchInstance& instance, const StartPlan& start,

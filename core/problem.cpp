@@ -1,5 +1,6 @@
 #include "core/problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -31,11 +32,14 @@ void validate(const Problem& problem) {
         u.fixed_cost > limits::kMaxFixedCost) {
       throw Error(Errc::invalid_argument, f + ".fixed_cost", "must be within [0, 1e9]");
     }
+    check_speed(u.speed, f + ".speed");
+    if (u.max_length) check_range(*u.max_length, f + ".max_length");
   }
   for (std::size_t i = 0; i < problem.destinations.size(); ++i) {
     const std::string f = "destinations[" + std::to_string(i) + "]";
     check_new_id(problem.destinations[i].id, f);
     check_point(problem.destinations[i].at, f);
+    check_priority(problem.destinations[i].priority, f + ".priority");
   }
   for (std::size_t i = 0; i < problem.terminals.size(); ++i) {
     const std::string f = "terminals[" + std::to_string(i) + "]";
@@ -71,6 +75,28 @@ Length total_length(const std::vector<Route>& routes) {
   for (const Route& r : routes)
     total += r.length;
   return total;
+}
+
+double makespan(const std::vector<Route>& routes) {
+  double most = 0.0;
+  for (const Route& r : routes)
+    most = std::max(most, r.time);
+  return most;
+}
+
+void set_times(const Problem& problem, std::vector<Route>& routes) {
+  for (Route& r : routes)
+    r.time = r.length / problem.uavs[r.uav].speed;
+}
+
+const char* objective_name(ObjectiveKind kind) {
+  return kind == ObjectiveKind::makespan ? "makespan" : "total";
+}
+
+std::optional<ObjectiveKind> objective_from_name(std::string_view name) {
+  if (name == "total") return ObjectiveKind::total;
+  if (name == "makespan") return ObjectiveKind::makespan;
+  return std::nullopt;
 }
 
 }  // namespace uavroute

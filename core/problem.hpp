@@ -6,8 +6,10 @@
 // print.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/dubins_path.hpp"
@@ -21,12 +23,18 @@ struct Uav {
   double turn_radius = 0.0;  // 0: no kinematic constraint (straight legs)
   double fixed_cost = 0.0;   // SDTSP: paid once if the UAV flies
   std::optional<Pose> home;  // where it returns; its pose when not given
+  double speed = 1.0;        // m/s: a route's time is its length over this
+  /// The most it can fly from its pose back home (range); none: unlimited.
+  std::optional<double> max_length = std::nullopt;
   Pose home_pose() const { return home ? *home : pose; }
 };
 
 struct Destination {
   std::string id;
   Point at;
+  /// When not everything fits within the ranges, the plan serves the most
+  /// total priority first (`best`); the chapter's algorithms ignore it.
+  std::uint32_t priority = 1;
 };
 
 struct Terminal {
@@ -39,6 +47,8 @@ struct Problem {
   std::vector<Destination> destinations;
   std::vector<Terminal> terminals;      // MDMTSP (cf): one per UAV
   std::optional<std::size_t> max_uavs;  // GMTSP (ct): at most this many fly
+  /// What `best` minimises (the chapter's algorithms: always total).
+  ObjectiveKind objective = ObjectiveKind::total;
 };
 
 /// One flown leg: to a destination, or to the route's end (home or terminal).
@@ -56,17 +66,31 @@ struct Route {
   std::optional<std::size_t> terminal;  // the terminal it ends at, else home
   std::vector<Leg> legs;                // sequence.size() + 1 legs (the last to the end)
   Length length = 0.0;
+  double time = 0.0;         // length / the UAV's speed, in seconds
+  bool range_short = false;  // its range is shorter than the way home: flies home, no work
+};
+
+/// Why a destination is in no route: `range`, no UAV can take it within
+/// its max_length (alone or beside the destinations served instead).
+struct Unassigned {
+  std::size_t destination = 0;
+  std::string reason = "range";
 };
 
 struct Solution {
   std::string algorithm;
   std::vector<Route> routes;  // one per UAV that flies
-  Length cost = 0.0;          // total flown length (+ fixed costs for sdtsp)
-  Length lower_bound = 0.0;   // a certified lower bound on the optimal cost
+  ObjectiveKind objective = ObjectiveKind::total;
+  /// The objective's value: total flown length (+ fixed costs for sdtsp),
+  /// or for makespan the time in seconds at which the last UAV is home.
+  double cost = 0.0;
+  double lower_bound = 0.0;  // a certified lower bound on the optimal cost (0: none known)
+  std::vector<Unassigned> unassigned;  // `best` only; the others serve everything
 };
 
-/// Checks coordinates, radii, fixed costs and ids (unique across UAVs,
-/// destinations and terminals; not "home"). Throws Error naming the field.
+/// Checks coordinates, radii, fixed costs, speeds, ranges, priorities and
+/// ids (unique across UAVs, destinations and terminals; not "home"). Throws
+/// Error naming the field.
 void validate(const Problem& problem);
 
 /// The solvers' shared preconditions: invalid_argument naming "uavs" unless
@@ -80,5 +104,13 @@ std::vector<Point> destination_points(const Problem& problem);
 
 /// The sum of the routes' lengths.
 Length total_length(const std::vector<Route>& routes);
+/// The largest route time (Route::time; 0 without routes).
+double makespan(const std::vector<Route>& routes);
+/// Sets every route's time from its UAV's speed.
+void set_times(const Problem& problem, std::vector<Route>& routes);
+/// The objective's name ("total", "makespan") and its inverse (nullopt for
+/// anything else).
+const char* objective_name(ObjectiveKind kind);
+std::optional<ObjectiveKind> objective_from_name(std::string_view name);
 
 }  // namespace uavroute

@@ -114,6 +114,13 @@ std::vector<RuinRecreate::Node> RuinRecreate::recreate(FleetPlan& plan, SearchRa
                       : depot_distance_[a] < depot_distance_[b];
     });
   }
+  // Where ranges leave destinations out, the higher priorities claim the
+  // room first.
+  const Objective& o = inst_.objective();
+  if (o.prioritised()) {
+    std::stable_sort(todo.begin(), todo.end(),
+                     [&](Node a, Node b) { return o.priority(a) > o.priority(b); });
+  }
   for (Node d : todo) {
     const Position p = best_position(plan, d, &rng);
     if (p.route == FleetPlan::kUnassigned) {

@@ -28,6 +28,15 @@ void check_vehicle(const SearchVehicle& v, std::size_t i) {
 
 }  // namespace
 
+void Objective::bind(const std::vector<SearchVehicle>& vehicles) {
+  double fastest = 0.0;
+  for (const SearchVehicle& v : vehicles)
+    fastest = std::max(fastest, v.speed);
+  weights_.clear();
+  for (const SearchVehicle& v : vehicles)
+    weights_.push_back(fastest / v.speed);
+}
+
 SearchInstance::SearchInstance(std::vector<SearchVehicle> vehicles, std::vector<Point> destinations,
                                Objective objective, const SearchInstanceOptions& options)
     : n_(destinations.size()), vehicles_(std::move(vehicles)), objective_(objective) {
@@ -36,6 +45,7 @@ SearchInstance::SearchInstance(std::vector<SearchVehicle> vehicles, std::vector<
   }
   for (std::size_t i = 0; i < vehicles_.size(); ++i)
     check_vehicle(vehicles_[i], i);
+  objective_.bind(vehicles_);
   for (std::size_t i = 0; i < n_; ++i)
     require_finite(destinations[i], ("destinations[" + std::to_string(i) + "]").c_str());
   points_ = std::move(destinations);

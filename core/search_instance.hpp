@@ -13,6 +13,7 @@
 // route rule plugs in without touching the moves.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -33,37 +34,81 @@ struct SearchVehicle {
   double max_length = std::numeric_limits<double>::infinity();  // range
 };
 
-enum class ObjectiveKind { total };
-
 /// The cost of a plan from its routes' lengths, and which routes are
 /// allowed. Moves and insertions call only these, with the plan's current
 /// route lengths (one per vehicle) and the new lengths of the routes they
 /// change, so an objective that looks at every route (makespan: the
 /// longest time) plugs in here without touching them.
+///
+/// total: the sum of the lengths. makespan: the longest route time in
+/// "metres at the fastest speed" (max_v length_v · s_max / s_v, so that
+/// temperatures and tolerances keep the instance's length scale), plus
+/// kTieBreak times the total length, which breaks ties between plans of
+/// the same makespan (and guides the search where the longest route stays
+/// the same). Destinations carry priorities: when not all fit within the
+/// ranges, plans are compared by the priority they leave out first.
 class Objective {
  public:
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  static constexpr double kTieBreak = 1e-3;
 
-  explicit Objective(ObjectiveKind kind = ObjectiveKind::total) : kind_(kind) {}
+  explicit Objective(ObjectiveKind kind = ObjectiveKind::total,
+                     std::vector<std::uint32_t> priorities = {})
+      : kind_(kind), priorities_(std::move(priorities)) {}
   ObjectiveKind kind() const { return kind_; }
   /// The plan's cost for these route lengths.
   double value(const std::vector<double>& lengths) const {
-    double s = 0.0;
-    for (double x : lengths)
-      s += x;
-    return s;
+    double s = 0.0, most = 0.0;
+    for (std::size_t v = 0; v < lengths.size(); ++v) {
+      s += lengths[v];
+      if (kind_ == ObjectiveKind::makespan) most = std::max(most, lengths[v] * weight(v));
+    }
+    return kind_ == ObjectiveKind::total ? s : most + kTieBreak * s;
   }
   /// The change in cost when route a becomes new_a long (and route b,
   /// unless kNone, new_b), the others staying as `lengths` has them.
   double delta(const std::vector<double>& lengths, std::size_t a, double new_a,
                std::size_t b = kNone, double new_b = 0.0) const {
-    return (new_a - lengths[a]) + (b == kNone ? 0.0 : new_b - lengths[b]);
+    const double sum = (new_a - lengths[a]) + (b == kNone ? 0.0 : new_b - lengths[b]);
+    if (kind_ == ObjectiveKind::total) return sum;
+    double before = 0.0, others = 0.0;
+    for (std::size_t v = 0; v < lengths.size(); ++v) {
+      const double t = lengths[v] * weight(v);
+      before = std::max(before, t);
+      if (v != a && v != b) others = std::max(others, t);
+    }
+    double after = std::max(others, new_a * weight(a));
+    if (b != kNone) after = std::max(after, new_b * weight(b));
+    return (after - before) + kTieBreak * sum;
   }
   /// Whether vehicle `v` may fly a route of `length`.
   bool allows(const SearchVehicle& v, double length) const { return length <= v.max_length; }
+  /// Destination d's priority (1 unless given).
+  std::uint32_t priority(std::uint32_t d) const {
+    return d < priorities_.size() ? priorities_[d] : 1u;
+  }
+  /// Whether some destinations have other priorities than others.
+  bool prioritised() const {
+    for (std::uint32_t p : priorities_) {
+      if (p != priorities_.front()) return true;
+    }
+    return false;
+  }
+  /// The priority of these destinations together (what a plan leaves out).
+  double priority_of(const std::vector<std::uint32_t>& destinations) const {
+    double s = 0.0;
+    for (std::uint32_t d : destinations)
+      s += priority(d);
+    return s;
+  }
+  /// Called once by the instance: the vehicles' speeds weigh their times.
+  void bind(const std::vector<SearchVehicle>& vehicles);
 
  private:
+  double weight(std::size_t v) const { return v < weights_.size() ? weights_[v] : 1.0; }
   ObjectiveKind kind_;
+  std::vector<std::uint32_t> priorities_;
+  std::vector<double> weights_;  // s_max / s_v
 };
 
 struct SearchInstanceOptions {

@@ -21,6 +21,10 @@ inline constexpr VertexId kNoVertex = std::numeric_limits<VertexId>::max();
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kTwoPi = 2.0 * kPi;
 
+/// What a fleet plan minimises: the sum of route lengths (the chapter's),
+/// or the time at which the last UAV is home (ties broken by total length).
+enum class ObjectiveKind { total, makespan };
+
 struct Point {
   double x = 0.0;
   double y = 0.0;

@@ -3,6 +3,7 @@ add_library(uavroute_oracles STATIC
   oracle/dubins_geometric.cpp
   oracle/exact.cpp
   oracle/fleet_exact.cpp
+  oracle/fleet_objective.cpp
   oracle/fleet.cpp
 )
 target_link_libraries(uavroute_oracles PUBLIC uavroute_source_root)
@@ -35,6 +36,7 @@ add_executable(uavroute_tests
   core/ruin_recreate_test.cpp
   core/optimiser_test.cpp
   core/best_search_test.cpp
+  core/fleet_objective_test.cpp
   core/dubins_moves_test.cpp
   incremental/forest_test.cpp
   incremental/mission_test.cpp

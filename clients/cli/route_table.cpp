@@ -37,7 +37,10 @@ std::string cost_summary(const json& result) {
   const double cost = result.at("cost").get<double>();
   const double lb = result.at("lower_bound").get<double>();
   char buf[160];
-  std::snprintf(buf, sizeof buf, "cost %.1f m  lower bound %.1f m", cost, lb);
+  // A makespan is a time (seconds); total costs are lengths.
+  const bool time = result.value("objective", std::string("total")) == "makespan";
+  std::snprintf(buf, sizeof buf, "%scost %.1f %s  lower bound %.1f %s", time ? "makespan " : "",
+                cost, time ? "s" : "m", lb, time ? "s" : "m");
   std::string out = buf;
   // gap = cost / lower bound − 1; undefined for a zero bound (nothing to fly).
   const json gap = result.contains("gap") ? result.at("gap") : json(nullptr);
@@ -53,22 +56,21 @@ std::string cost_summary(const json& result) {
 
 void print_route_rows(const json& routes) {
   const bool ends = any_end_elsewhere(routes);
-  if (ends) {
-    std::printf("%-12s %6s %12s  %-8s %s\n", "uav", "stops", "length (m)", "end", "sequence");
-  } else {
-    std::printf("%-12s %6s %12s  %s\n", "uav", "stops", "length (m)", "sequence");
-  }
+  const bool times = !routes.empty() && routes.front().contains("time");
+  std::printf("%-12s %6s %12s", "uav", "stops", "length (m)");
+  if (times) std::printf(" %10s", "time (s)");
+  if (ends) std::printf("  %-8s", "end");
+  std::printf("  %s\n", "sequence");
   for (const auto& r : routes) {
     const std::string uav = r.at("uav").get<std::string>();
     const std::size_t stops = r.at("sequence").size();
-    const double length = r.at("length").get<double>();
-    const std::string seq = sequence_text(r.at("sequence"));
-    if (ends) {
-      std::printf("%-12s %6zu %12.1f  %-8s %s\n", uav.c_str(), stops, length,
-                  r.value("end", std::string("home")).c_str(), seq.c_str());
-    } else {
-      std::printf("%-12s %6zu %12.1f  %s\n", uav.c_str(), stops, length, seq.c_str());
-    }
+    std::printf("%-12s %6zu %12.1f", uav.c_str(), stops, r.at("length").get<double>());
+    if (times) std::printf(" %10.1f", r.value("time", 0.0));
+    if (ends) std::printf("  %-8s", r.value("end", std::string("home")).c_str());
+    const std::string seq = r.value("range_short", false)
+                                ? std::string("(range short: straight home)")
+                                : sequence_text(r.at("sequence"));
+    std::printf("  %s\n", seq.c_str());
   }
 }
 

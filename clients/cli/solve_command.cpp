@@ -26,10 +26,17 @@ constexpr const char* kDescription =
     "instead; --out FILE writes that JSON to FILE.\n"
     "\n"
     "Problem: {\"uavs\": [{\"id\", \"x\", \"y\", \"heading\"?, \"turn_radius\"?,\n"
-    "          \"fixed_cost\"?, \"home\"?: {\"x\", \"y\", \"heading\"?}}],\n"
-    "          \"destinations\": [{\"id\", \"x\", \"y\"}], \"terminals\"?: [{\"id\", \"x\", "
-    "\"y\"}],\n"
-    "          \"max_uavs\"?}   (metres, radians; turn_radius 0: straight legs)\n"
+    "          \"fixed_cost\"?, \"home\"?: {\"x\", \"y\", \"heading\"?},\n"
+    "          \"speed\"? (m/s, 1), \"max_length\"? (m: its range)}],\n"
+    "          \"destinations\": [{\"id\", \"x\", \"y\", \"priority\"? (1)}],\n"
+    "          \"terminals\"?: [{\"id\", \"x\", \"y\"}], \"max_uavs\"?,\n"
+    "          \"objective\"?: \"total\" | \"makespan\"}\n"
+    "         (metres, radians; turn_radius 0: straight legs)\n"
+    "\n"
+    "best minimises the objective (total: the sum of route lengths; makespan:\n"
+    "the time the last UAV is home), keeps every route within its UAV's\n"
+    "max_length and lists what fits nowhere as unassigned (the most priority\n"
+    "served first). The chapter's algorithms minimise the total, without ranges.\n"
     "\n"
     "Algorithms:\n"
     "  best           (default) the best routes known: Lin-Kernighan-style search,\n"
@@ -125,6 +132,14 @@ void print_table(const Problem& problem, const nlohmann::json& out) {
     if (!flying.count(u.id)) idle += (idle.empty() ? "" : ", ") + u.id;
   }
   if (!idle.empty()) std::printf("idle: %s\n", idle.c_str());
+  if (out.contains("unassigned") && !out.at("unassigned").empty()) {
+    std::string left;
+    for (const auto& u : out.at("unassigned")) {
+      left += (left.empty() ? "" : ", ") + u.at("id").get<std::string>() + " (" +
+              u.at("reason").get<std::string>() + ")";
+    }
+    std::printf("unassigned: %s\n", left.c_str());
+  }
   if (out.contains("tsplib_length")) {
     std::printf("TSPLIB length: %lld\n", out.at("tsplib_length").get<long long>());
   }

@@ -1,5 +1,8 @@
 #include "server/protocol/values_json.hpp"
 
+#include <algorithm>
+
+#include "core/limits.hpp"
 #include "server/protocol/errors.hpp"
 #include "server/protocol/read.hpp"
 
@@ -31,10 +34,7 @@ Command create_from_json(const json& p) {
   return c;
 }
 
-}  // namespace
-
-Uav uav_from_json(const json& j, const std::string& where) {
-  require_object(j, where, {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home"});
+Uav uav_members(const json& j, const std::string& where) {
   Uav u;
   u.id = read_string(j, where, "id");
   u.pose = read_pose(j, where, false);
@@ -48,6 +48,23 @@ Uav uav_from_json(const json& j, const std::string& where) {
   return u;
 }
 
+}  // namespace
+
+Uav uav_from_json(const json& j, const std::string& where) {
+  require_object(j, where, {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home"});
+  return uav_members(j, where);
+}
+
+Uav problem_uav_from_json(const json& j, const std::string& where) {
+  require_object(j, where,
+                 {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home", "speed",
+                  "max_length"});
+  Uav u = uav_members(j, where);
+  u.speed = read_number(j, where, "speed", 1.0);
+  if (j.contains("max_length")) u.max_length = read_number(j, where, "max_length");
+  return u;
+}
+
 json uav_to_json(const Uav& u) {
   json j = {{"id", u.id},
             {"x", u.pose.x},
@@ -56,6 +73,8 @@ json uav_to_json(const Uav& u) {
             {"turn_radius", u.turn_radius}};
   if (u.fixed_cost != 0.0) j["fixed_cost"] = u.fixed_cost;
   if (u.home) j["home"] = pose_to_json(*u.home);
+  if (u.speed != 1.0) j["speed"] = u.speed;
+  if (u.max_length) j["max_length"] = *u.max_length;
   return j;
 }
 
@@ -64,17 +83,35 @@ Destination destination_from_json(const json& j, const std::string& where) {
   return {read_string(j, where, "id"), {read_number(j, where, "x"), read_number(j, where, "y")}};
 }
 
+Destination problem_destination_from_json(const json& j, const std::string& where) {
+  require_object(j, where, {"id", "x", "y", "priority"});
+  Destination d{read_string(j, where, "id"), {read_number(j, where, "x"), read_number(j, where, "y")}};
+  d.priority = static_cast<std::uint32_t>(
+      read_integer(j, where, "priority", 0, limits::kMaxPriority, 1));
+  return d;
+}
+
 json destination_to_json(const Destination& d) {
-  return {{"id", d.id}, {"x", d.at.x}, {"y", d.at.y}};
+  json j = {{"id", d.id}, {"x", d.at.x}, {"y", d.at.y}};
+  if (d.priority != 1) j["priority"] = d.priority;
+  return j;
 }
 
 Problem problem_from_json(const json& j) {
-  require_object(j, "", {"uavs", "destinations", "terminals", "max_uavs"});
+  require_object(j, "", {"uavs", "destinations", "terminals", "max_uavs", "objective"});
   Problem p;
   const json& uavs = read_array(j, "", "uavs");
   for (std::size_t i = 0; i < uavs.size(); ++i)
-    p.uavs.push_back(uav_from_json(uavs[i], index_path("uavs", i)));
-  p.destinations = destinations_from_json(j, "destinations", false);
+    p.uavs.push_back(problem_uav_from_json(uavs[i], index_path("uavs", i)));
+  const json& dests = read_array(j, "", "destinations");
+  for (std::size_t i = 0; i < dests.size(); ++i)
+    p.destinations.push_back(problem_destination_from_json(dests[i], index_path("destinations", i)));
+  if (j.contains("objective")) {
+    const std::string name = read_string(j, "", "objective");
+    const auto kind = objective_from_name(name);
+    if (!kind) bad_field("objective", "expected \"total\" or \"makespan\"");
+    p.objective = *kind;
+  }
   const json& terminals = read_array(j, "", "terminals");
   for (std::size_t i = 0; i < terminals.size(); ++i) {
     const Destination d = destination_from_json(terminals[i], index_path("terminals", i));
@@ -102,6 +139,7 @@ json problem_to_json(const Problem& p) {
   json j = {{"uavs", uavs}, {"destinations", dests}};
   if (!p.terminals.empty()) j["terminals"] = terms;
   if (p.max_uavs) j["max_uavs"] = *p.max_uavs;
+  if (p.objective != ObjectiveKind::total) j["objective"] = objective_name(p.objective);
   return j;
 }
 
@@ -119,16 +157,31 @@ json solution_to_json(const Problem& problem, const Solution& s) {
                       {"length", l.length},
                       {"arrival_heading", l.arrival_heading}});
     }
-    routes.push_back({{"uav", problem.uavs[r.uav].id},
-                      {"sequence", seq},
-                      {"end", end},
-                      {"length", r.length},
-                      {"legs", legs}});
+    json route = {{"uav", problem.uavs[r.uav].id},
+                  {"sequence", seq},
+                  {"end", end},
+                  {"length", r.length},
+                  {"time", r.length / problem.uavs[r.uav].speed},
+                  {"legs", legs}};
+    if (r.range_short) route["range_short"] = true;
+    routes.push_back(route);
+  }
+  json unassigned = json::array();
+  for (const Unassigned& u : s.unassigned)
+    unassigned.push_back({{"id", problem.destinations[u.destination].id}, {"reason", u.reason}});
+  double longest = 0.0, total = 0.0;
+  for (const Route& r : s.routes) {
+    longest = std::max(longest, r.length / problem.uavs[r.uav].speed);
+    total += r.length;
   }
   json out = {{"algorithm", s.algorithm},
+              {"objective", objective_name(s.objective)},
               {"cost", s.cost},
               {"lower_bound", s.lower_bound},
-              {"routes", routes}};
+              {"total_length", total},
+              {"makespan", longest},
+              {"routes", routes},
+              {"unassigned", unassigned}};
   // gap = cost / lower bound − 1: how far from optimal, at worst.
   out["gap"] = s.lower_bound > 0 ? json(s.cost / s.lower_bound - 1.0) : json(nullptr);
   return out;

@@ -22,8 +22,14 @@ Uav uav_from_json(const json& j, const std::string& where);
 json uav_to_json(const Uav& u);
 Destination destination_from_json(const json& j, const std::string& where);
 json destination_to_json(const Destination& d);
+/// The same in a `solve` problem, which also carries the fleet's fields:
+/// a UAV's speed and max_length, a destination's priority (missions do not
+/// take them yet: unknown fields there).
+Uav problem_uav_from_json(const json& j, const std::string& where);
+Destination problem_destination_from_json(const json& j, const std::string& where);
 
-/// A problem for `solve`: {uavs, destinations?, terminals?, max_uavs?}.
+/// A problem for `solve`: {uavs, destinations?, terminals?, max_uavs?,
+/// objective?}.
 /// Validated (core validate: ids, ranges); errors name the field.
 Problem problem_from_json(const json& j);
 json problem_to_json(const Problem& p);
