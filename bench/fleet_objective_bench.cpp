@@ -81,12 +81,14 @@ void oracle_table(const Args& a) {
         int count = 0, same = 0, over = 0;
         double sum = 0.0, worst = 1.0;
         for (int k = 0; k < 60; ++k) {
-          const Problem p = small_problem(rng, m, 5 + static_cast<std::size_t>(k % 5), bases, ranges);
+          const Problem p =
+              small_problem(rng, m, 5 + static_cast<std::size_t>(k % 5), bases, ranges);
           BestSearchOptions o;
           o.time_limit = 0.0;
           o.iterations = a.iterations;
           const Solution s = best_search(p, o);
-          const oracle::FleetOptimum opt = oracle::exact_fleet_objective(fleet_case(p), p.objective);
+          const oracle::FleetOptimum opt =
+              oracle::exact_fleet_objective(fleet_case(p), p.objective);
           double served = 0.0;
           for (const Route& r : s.routes) {
             const Uav& u = p.uavs[r.uav];
@@ -168,10 +170,10 @@ void fleet_table(const Args& a) {
     for (auto* v : {&ratios, &longest, &totals, &tratios})
       std::sort(v->begin(), v->end());
     const std::size_t h = ratios.size() / 2;
-    std::printf("| %s | %zu-%zu | %.0f | %.0f | %.3f (%.3f-%.3f) | %.0f | %.0f | %.3f (%.3f-%.3f) |\n",
-                objective_name(k), flying_min, flying_max, longest[h], bound, ratios[h],
-                ratios.front(), ratios.back(), totals[h], tbound, tratios[h], tratios.front(),
-                tratios.back());
+    std::printf(
+        "| %s | %zu-%zu | %.0f | %.0f | %.3f (%.3f-%.3f) | %.0f | %.0f | %.3f (%.3f-%.3f) |\n",
+        objective_name(k), flying_min, flying_max, longest[h], bound, ratios[h], ratios.front(),
+        ratios.back(), totals[h], tbound, tratios[h], tratios.front(), tratios.back());
     std::fflush(stdout);
   }
   std::printf("\n");

@@ -43,7 +43,8 @@ Solution solution_of(const Problem& problem, const std::vector<Route>& flown,
   std::sort(out.begin(), out.end());
   for (std::uint32_t d : out)
     s.unassigned.push_back({d, "range"});
-  s.cost = problem.objective == ObjectiveKind::makespan ? makespan(s.routes) : total_length(s.routes);
+  s.cost =
+      problem.objective == ObjectiveKind::makespan ? makespan(s.routes) : total_length(s.routes);
   return s;
 }
 
@@ -60,8 +61,9 @@ double constrained_bound(const Problem& problem, const SearchInstance& inst,
   const bool chosen = std::any_of(unassigned.begin(), unassigned.end(),
                                   [&](std::uint32_t d) { return served[d] != 0; });
   const bool mak = problem.objective == ObjectiveKind::makespan;
-  if (chosen) return mak ? makespan_bound(inst, std::vector<char>(inst.destinations(), 0), 0.0)
-                         : idle_length(inst);
+  if (chosen)
+    return mak ? makespan_bound(inst, std::vector<char>(inst.destinations(), 0), 0.0)
+               : idle_length(inst);
   double total = all_bound;
   if (!forced.empty()) {  // the bound of the problem without the forced-out destinations
     Problem reduced = problem;
@@ -148,7 +150,8 @@ Solution best_search(const Problem& problem, const BestSearchOptions& options) {
   OptimiserResult r = optimise_plan(inst, start, o);
   fit_flown_ranges(inst, r.routes, r.unassigned, options.headings);
   Solution s = solution_of(problem, r.routes, r.unassigned);
-  s.lower_bound = constrained_bound(problem, inst, r.unassigned, std::max(mva.lower_bound, bound.bound));
+  s.lower_bound =
+      constrained_bound(problem, inst, r.unassigned, std::max(mva.lower_bound, bound.bound));
   return s;
 }
 

@@ -153,7 +153,10 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
                                     options.iterations, 10 * inst.destinations() + 100))
                               : budget;
   const std::ptrdiff_t merged = merged_vehicle(inst);
-  if (m == 1) {
+  // Destinations left out by the ranges: which ones a route serves is a
+  // choice too, which ruin and recreate makes (for one vehicle as well).
+  const bool selective = !plan.unassigned().empty();
+  if (m == 1 && !selective) {
     search_one(plan, 0, straight, rng);
   } else if (merged >= 0) {
     const std::size_t v = static_cast<std::size_t>(merged);
@@ -164,7 +167,7 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
     }
     plan.set_route(v, all);
     search_one(plan, v, straight, rng);
-  } else if (m > 1) {
+  } else if (m > 1 || selective) {
     AnnealOptions anneal;
     anneal.temperature = options.temperature;
     anneal.epoch = options.epoch;

@@ -43,6 +43,7 @@ add_executable(uavroute_tests
   incremental/plan_test.cpp
   server/service_test.cpp
   server/protocol_examples_test.cpp
+  server/fleet_protocol_test.cpp
   server/hardening_test.cpp
   server/store_test.cpp
   server/store_contract.cpp

@@ -56,9 +56,9 @@ Uav uav_from_json(const json& j, const std::string& where) {
 }
 
 Uav problem_uav_from_json(const json& j, const std::string& where) {
-  require_object(j, where,
-                 {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home", "speed",
-                  "max_length"});
+  require_object(
+      j, where,
+      {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home", "speed", "max_length"});
   Uav u = uav_members(j, where);
   u.speed = read_number(j, where, "speed", 1.0);
   if (j.contains("max_length")) u.max_length = read_number(j, where, "max_length");
@@ -85,9 +85,10 @@ Destination destination_from_json(const json& j, const std::string& where) {
 
 Destination problem_destination_from_json(const json& j, const std::string& where) {
   require_object(j, where, {"id", "x", "y", "priority"});
-  Destination d{read_string(j, where, "id"), {read_number(j, where, "x"), read_number(j, where, "y")}};
-  d.priority = static_cast<std::uint32_t>(
-      read_integer(j, where, "priority", 0, limits::kMaxPriority, 1));
+  Destination d{read_string(j, where, "id"),
+                {read_number(j, where, "x"), read_number(j, where, "y")}};
+  d.priority =
+      static_cast<std::uint32_t>(read_integer(j, where, "priority", 0, limits::kMaxPriority, 1));
   return d;
 }
 
@@ -105,7 +106,8 @@ Problem problem_from_json(const json& j) {
     p.uavs.push_back(problem_uav_from_json(uavs[i], index_path("uavs", i)));
   const json& dests = read_array(j, "", "destinations");
   for (std::size_t i = 0; i < dests.size(); ++i)
-    p.destinations.push_back(problem_destination_from_json(dests[i], index_path("destinations", i)));
+    p.destinations.push_back(
+        problem_destination_from_json(dests[i], index_path("destinations", i)));
   if (j.contains("objective")) {
     const std::string name = read_string(j, "", "objective");
     const auto kind = objective_from_name(name);
@@ -174,14 +176,10 @@ json solution_to_json(const Problem& problem, const Solution& s) {
     longest = std::max(longest, r.length / problem.uavs[r.uav].speed);
     total += r.length;
   }
-  json out = {{"algorithm", s.algorithm},
-              {"objective", objective_name(s.objective)},
-              {"cost", s.cost},
-              {"lower_bound", s.lower_bound},
-              {"total_length", total},
-              {"makespan", longest},
-              {"routes", routes},
-              {"unassigned", unassigned}};
+  json out = {{"algorithm", s.algorithm}, {"objective", objective_name(s.objective)},
+              {"cost", s.cost},           {"lower_bound", s.lower_bound},
+              {"total_length", total},    {"makespan", longest},
+              {"routes", routes},         {"unassigned", unassigned}};
   // gap = cost / lower bound − 1: how far from optimal, at worst.
   out["gap"] = s.lower_bound > 0 ? json(s.cost / s.lower_bound - 1.0) : json(nullptr);
   return out;

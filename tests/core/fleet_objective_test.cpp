@@ -163,8 +163,7 @@ TEST_CASE("makespan spreads the work: every UAV of one base flies", "[fleet]") {
   REQUIRE(t.cost <= total_length(s.routes) + 1e-9);
 }
 
-TEST_CASE("ranges: a destination out of reach is unassigned, a short range flies home",
-          "[fleet]") {
+TEST_CASE("ranges: a destination out of reach is unassigned, a short range flies home", "[fleet]") {
   Problem p;
   p.uavs.push_back({"a", {0, 0, 0}, 0.0, 0.0, std::nullopt});
   p.uavs.back().max_length = 250.0;

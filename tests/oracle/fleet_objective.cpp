@@ -11,8 +11,8 @@ namespace uavroute::oracle {
 
 FleetOptimum exact_fleet_objective(const FleetCase& c, ObjectiveKind objective) {
   const std::size_t n = c.destinations.size(), m = c.starts.size();
-  if (n > 10 || m == 0 || c.ends.size() != m || c.speeds.size() != m ||
-      c.max_length.size() != m || c.priorities.size() != n) {
+  if (n > 10 || m == 0 || c.ends.size() != m || c.speeds.size() != m || c.max_length.size() != m ||
+      c.priorities.size() != n) {
     throw std::invalid_argument("exact_fleet_objective: bad sizes");
   }
   const double inf = std::numeric_limits<double>::infinity();
