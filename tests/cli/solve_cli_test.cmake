@@ -93,7 +93,7 @@ endif()
 set(best_json "${out}")
 
 # The table (the default view) shows what the JSON holds: the summary with
-# the cost's whole metres, one row per route with its UAV and its stops,
+# the cost's whole metres, one row per route with its UAV, its stops, length and time,
 # and the UAVs that stay idle.
 execute_process(COMMAND ${CLI} solve -i ${DATA}/problem_small.json ${fixed}
   OUTPUT_VARIABLE table RESULT_VARIABLE rc)
@@ -108,7 +108,9 @@ foreach(i RANGE ${last})
   string(JSON uav GET "${best_json}" routes ${i} uav)
   string(JSON stops LENGTH "${best_json}" routes ${i} sequence)
   string(JSON first GET "${best_json}" routes ${i} sequence 0)
-  if(NOT table MATCHES "\n${uav} +${stops} +[0-9]+\\.[0-9]  ${first}[ \n]")
+  # length (m), then time (s): the length over the UAV's speed (1 m/s here).
+  if(NOT table MATCHES "\n${uav} +${stops} +([0-9]+\\.[0-9]) +([0-9]+\\.[0-9])  ${first}[ \n]"
+     OR NOT CMAKE_MATCH_1 STREQUAL CMAKE_MATCH_2)
     message(FATAL_ERROR "table lacks the row of ${uav} (${stops} stops from ${first}):\n${table}")
   endif()
 endforeach()
@@ -117,7 +119,7 @@ if(nroutes EQUAL 1 AND NOT table MATCHES "\nidle: u2\n")
 endif()
 # cf ends each route at a terminal: the table gets an end column.
 execute_process(COMMAND ${CLI} solve -a cf -i ${DATA}/problem_small.json OUTPUT_VARIABLE table)
-if(NOT table MATCHES "length \\(m\\)  end " OR NOT table MATCHES " t[12] ")
+if(NOT table MATCHES "time \\(s\\)  end " OR NOT table MATCHES " t[12] ")
   message(FATAL_ERROR "cf table without ends:\n${table}")
 endif()
 
