@@ -50,21 +50,6 @@ Problem small_problem(std::mt19937_64& rng, std::size_t m, std::size_t n, std::s
   return p;
 }
 
-oracle::FleetCase fleet_case(const Problem& p) {
-  oracle::FleetCase c;
-  for (const Destination& d : p.destinations) {
-    c.destinations.push_back(d.at);
-    c.priorities.push_back(d.priority);
-  }
-  for (const Uav& u : p.uavs) {
-    c.starts.push_back(u.pose.point());
-    c.ends.push_back(u.home_pose().point());
-    c.speeds.push_back(u.speed);
-    c.max_length.push_back(u.max_length.value_or(std::numeric_limits<double>::infinity()));
-  }
-  return c;
-}
-
 void oracle_table(const Args& a) {
   std::printf("## Makespan against the exact optimum (5-9 destinations, 1-3 UAVs)\n\n");
   std::printf(
@@ -88,7 +73,7 @@ void oracle_table(const Args& a) {
           o.iterations = a.iterations;
           const Solution s = best_search(p, o);
           const oracle::FleetOptimum opt =
-              oracle::exact_fleet_objective(fleet_case(p), p.objective);
+              oracle::exact_fleet_objective(oracle::fleet_case(p), p.objective);
           double served = 0.0;
           for (const Route& r : s.routes) {
             const Uav& u = p.uavs[r.uav];

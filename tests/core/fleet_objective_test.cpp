@@ -40,21 +40,6 @@ Problem fleet_problem(std::mt19937_64& rng, std::size_t m, std::size_t n, std::s
   return p;
 }
 
-oracle::FleetCase fleet_case(const Problem& p) {
-  oracle::FleetCase c;
-  for (const Destination& d : p.destinations) {
-    c.destinations.push_back(d.at);
-    c.priorities.push_back(d.priority);
-  }
-  for (const Uav& u : p.uavs) {
-    c.starts.push_back(u.pose.point());
-    c.ends.push_back(u.home_pose().point());
-    c.speeds.push_back(u.speed);
-    c.max_length.push_back(u.max_length.value_or(std::numeric_limits<double>::infinity()));
-  }
-  return c;
-}
-
 // Every destination in one route or unassigned, never both; every route
 // within its range unless it is range short (then empty); times = length
 // / speed; the cost the objective's value. Returns the priority served.
@@ -125,7 +110,8 @@ TEST_CASE("best against the exact fleet optimum: makespan, total, ranges, priori
     o.iterations = 300;
     const Solution s = best_search(p, o);
     const double served = check_plan(p, s);
-    const oracle::FleetOptimum opt = oracle::exact_fleet_objective(fleet_case(p), p.objective);
+    const oracle::FleetOptimum opt =
+        oracle::exact_fleet_objective(oracle::fleet_case(p), p.objective);
     REQUIRE(served <= opt.priority + 1e-9);
     REQUIRE(s.lower_bound <= opt.value * (1.0 + 1e-9) + 1e-9);
     ++trials;

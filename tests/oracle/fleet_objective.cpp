@@ -57,4 +57,19 @@ FleetOptimum exact_fleet_objective(const FleetCase& c, ObjectiveKind objective) 
   return out;
 }
 
+FleetCase fleet_case(const Problem& p) {
+  FleetCase c;
+  for (const Destination& d : p.destinations) {
+    c.destinations.push_back(d.at);
+    c.priorities.push_back(d.priority);
+  }
+  for (const Uav& u : p.uavs) {
+    c.starts.push_back(u.pose.point());
+    c.ends.push_back(u.home_pose().point());
+    c.speeds.push_back(u.speed);
+    c.max_length.push_back(u.max_length.value_or(std::numeric_limits<double>::infinity()));
+  }
+  return c;
+}
+
 }  // namespace uavroute::oracle

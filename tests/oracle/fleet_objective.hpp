@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/problem.hpp"
 #include "core/types.hpp"
 
 namespace uavroute::oracle {
@@ -32,5 +33,8 @@ struct FleetCase {
 };
 
 FleetOptimum exact_fleet_objective(const FleetCase& c, ObjectiveKind objective);
+/// The oracle's view of a problem: points, priorities, starts, homes,
+/// speeds and ranges (unset: no limit).
+FleetCase fleet_case(const Problem& p);
 
 }  // namespace uavroute::oracle
