@@ -37,6 +37,8 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # libpqxx (Debian libpqxx-dev, 6.4 on Debian 12) ships a pkg-config file only.
 pkg_check_modules(libpqxx REQUIRED IMPORTED_TARGET libpqxx>=6.4)
+# GeographicLib (Debian libgeographiclib-dev) ships a pkg-config file.
+pkg_check_modules(GeographicLib REQUIRED IMPORTED_TARGET geographiclib)
 
 # LEMON's Debian config sets variables only; wrap them in an imported target.
 if(NOT TARGET lemon::lemon)

@@ -12,9 +12,11 @@ add_executable(uavroute-bench
   route_quality.cpp
   route_quality_fleet.cpp
   live_bench.cpp
+  projection_bench.cpp
 )
 target_link_libraries(uavroute-bench PRIVATE uavroute_cli_support uavroute_core
-  uavroute_incremental uavroute_server uavroute_source_root uavroute_warnings)
+  uavroute_incremental uavroute_server PkgConfig::GeographicLib uavroute_source_root
+  uavroute_warnings)
 
 # The constrained forest of algorithm CF at mission scale (docs/benchmarks.md).
 add_executable(cf_bench cf_bench.cpp)

@@ -39,5 +39,6 @@ void add_server_bench(CLI::App& app, cli::Context& ctx);
 void add_quality_bench(CLI::App& app, cli::Context& ctx);
 void add_restart_bench(CLI::App& app, cli::Context& ctx);
 void add_live_bench(CLI::App& app, cli::Context& ctx);
+void add_projection_bench(CLI::App& app, cli::Context& ctx);
 
 }  // namespace uavroute::bench

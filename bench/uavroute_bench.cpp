@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   uavroute::bench::add_quality_bench(app, ctx);
   uavroute::bench::add_restart_bench(app, ctx);
   uavroute::bench::add_live_bench(app, ctx);
+  uavroute::bench::add_projection_bench(app, ctx);
   uavroute::cli::name_command_groups(app, "Benchmarks");
   app.footer(
       "Run 'uavroute-bench BENCHMARK --help' for its options. Dubins paths:\n"

@@ -43,6 +43,8 @@ add_library(uavroute_core STATIC
   dubins_moves.cpp
   best_search.cpp
   fleet_best.cpp
+  geo_frame.cpp
+  leg_geometry.cpp
 )
 # LEMON 1.3 needs std::allocator::construct, which C++20 removed: its one
 # translation unit is C++17 (the later -std flag wins).
@@ -59,7 +61,7 @@ target_compile_options(uavroute_core_cgal PRIVATE -fno-math-errno)
 uavroute_layer(uavroute_core core)
 target_link_libraries(uavroute_core
   PUBLIC Eigen3::Eigen
-  PRIVATE uavroute_core_cgal lemon::lemon uavroute_warnings)
+  PRIVATE uavroute_core_cgal PkgConfig::GeographicLib lemon::lemon uavroute_warnings)
 target_compile_features(uavroute_core PUBLIC cxx_std_20)
 # Math functions never set errno here (inputs are checked first), so sqrt and
 # friends can compile to single instructions on the hot paths.

@@ -61,3 +61,26 @@ target_link_libraries(uavroute_net
 add_executable(uavrouted uavrouted.cpp)
 target_link_libraries(uavrouted PRIVATE uavroute_net uavroute_server spdlog::spdlog
   uavroute_warnings)
+
+# The live map (uavrouted --http): its page is embedded from http/page/ at
+# configure time (edits there reconfigure), Leaflet is read at start from
+# Debian's libjs-leaflet.
+set(UAVROUTE_PAGE_ENTRIES "")
+foreach(page index.html map.js map.css)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/http/page/${page} content)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/http/page/${page})
+  string(APPEND UAVROUTE_PAGE_ENTRIES
+    "    {\"/${page}\", R\"uavroute_page(${content})uavroute_page\"},\n")
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/map_page.cpp.tmp
+  "// Generated from server/http/page/ by server/CMakeLists.txt.\n"
+  "#include \"server/http/map_page.hpp\"\n\n"
+  "namespace uavroute::server {\n\n"
+  "std::span<const PageFile> page_files() {\n"
+  "  static const PageFile files[] = {\n${UAVROUTE_PAGE_ENTRIES}  };\n"
+  "  return files;\n}\n\n}  // namespace uavroute::server\n")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/map_page.cpp.tmp
+  ${CMAKE_CURRENT_BINARY_DIR}/map_page.cpp COPYONLY)
+target_sources(uavroute_net PRIVATE http/map_feed.cpp http/map_http.cpp http/map_files.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/map_page.cpp)

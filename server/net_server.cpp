@@ -63,6 +63,13 @@ NetServer::NetServer(const NetworkOptions& options, std::size_t threads)
     metrics = parse_host_port(options.metrics, "--metrics", "127.0.0.1");
     metric_eps = checked_endpoints(*metrics, "--metrics", have_token);
   }
+  std::optional<HostPort> http;
+  std::vector<tcp::endpoint> http_eps;
+  if (!options.http.empty()) {
+    http = parse_host_port(options.http, "--http", "127.0.0.1");
+    http_eps = checked_endpoints(*http, "--http", have_token);
+    map_files_ = MapFiles::load(options.http_leaflet);
+  }
   if (have_token) {
     std::string warning;
     tokens_ = TokenSet::from_file(options.token_file, &warning);
@@ -72,6 +79,7 @@ NetServer::NetServer(const NetworkOptions& options, std::size_t threads)
   raise_fd_limit(options.limits.max_connections);
   acceptor_.emplace(listen_on(io_, eps, listen, "--listen"));
   if (metrics) metrics_acceptor_.emplace(listen_on(io_, metric_eps, *metrics, "--metrics"));
+  if (http) http_acceptor_.emplace(listen_on(io_, http_eps, *http, "--http"));
   register_process_metrics(budget_);
 }
 
@@ -84,6 +92,12 @@ std::string NetServer::address() const {
 std::optional<std::string> NetServer::metrics_address() const {
   if (metrics_) return to_string(metrics_->local_endpoint());
   if (metrics_acceptor_) return to_string(metrics_acceptor_->local_endpoint());
+  return std::nullopt;
+}
+
+std::optional<std::string> NetServer::http_address() const {
+  if (map_) return to_string(map_->local_endpoint());
+  if (http_acceptor_) return to_string(http_acceptor_->local_endpoint());
   return std::nullopt;
 }
 
@@ -104,6 +118,13 @@ bool NetServer::serve(Service& service) {
     metrics_acceptor_.reset();
     metrics_->start();
   }
+  if (http_acceptor_) {
+    map_ = std::make_unique<MapHttp>(io_, std::move(*http_acceptor_), tokens_ ? &*tokens_ : nullptr,
+                                     service, std::move(*map_files_), options_.http_tiles);
+    http_acceptor_.reset();
+    map_->start();
+    spdlog::info("map on http://{}/", to_string(map_->local_endpoint()));
+  }
   trimmer_.start();
   std::function<void()> wait_signal = [&] {
     signals_.async_wait([&](const boost::system::error_code& ec, int sig) {
@@ -114,6 +135,7 @@ bool NetServer::serve(Service& service) {
   };
   wait_signal();
   io_.run();  // returns once the listener, the sessions and the timers are gone
+  if (map_) map_->stop();  // its poller reads the service, which goes first
   // Requests still running hold no connection any more; give them one
   // more grace to finish (their changes are durable either way).
   const auto deadline = std::chrono::steady_clock::now() + options_.limits.shutdown_grace;
@@ -137,6 +159,7 @@ void NetServer::begin_stop(int sig) {
     f();
   trimmer_.stop();
   if (metrics_) metrics_->stop();
+  if (map_) map_->stop();
   listener_->stop();
   const auto deadline = std::chrono::steady_clock::now() + options_.limits.shutdown_grace;
   // Poll until every connection is gone or the grace is over; then cut

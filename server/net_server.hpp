@@ -21,6 +21,7 @@
 
 #include "server/listener.hpp"
 #include "server/memory_trim.hpp"
+#include "server/http/map_http.hpp"
 #include "server/metrics_http.hpp"
 #include "server/options.hpp"
 #include "server/tokens.hpp"
@@ -40,6 +41,7 @@ class NetServer {
   /// "HOST:PORT" clients connect to (the port chosen when 0 was asked).
   std::string address() const;
   std::optional<std::string> metrics_address() const;
+  std::optional<std::string> http_address() const;
 
   /// Called once when shutdown begins (to stop background jobs).
   void on_stop(std::function<void()> f) { on_stop_.push_back(std::move(f)); }
@@ -61,6 +63,9 @@ class NetServer {
   std::unique_ptr<boost::asio::ssl::context> tls_;
   std::optional<boost::asio::ip::tcp::acceptor> acceptor_;
   std::optional<boost::asio::ip::tcp::acceptor> metrics_acceptor_;
+  std::optional<boost::asio::ip::tcp::acceptor> http_acceptor_;
+  std::optional<MapFiles> map_files_;
+  std::unique_ptr<MapHttp> map_;
   OutputBudget budget_;
   SessionRegistry registry_;
   std::unique_ptr<SessionContext> ctx_;

@@ -58,6 +58,21 @@ void add_network_options(CLI::App& app, NetworkOptions& o) {
                  "Not a loopback address: --token-file is required (Authorization: Bearer)")
       ->type_name("HOST:PORT")
       ->group(net);
+  app.add_option("--http", o.http,
+                 "Serve the live map at http://HOST:PORT/ (PORT alone: 127.0.0.1; docs/maps.md). "
+                 "Not a loopback address: --token-file is required (?token= or Bearer)")
+      ->type_name("HOST:PORT")
+      ->group(net);
+  app.add_option("--http-tiles", o.http_tiles,
+                 "The live map's base map for geographic missions, a tile URL such as "
+                 "https://tile.example/{z}/{x}/{y}.png (default: none, works offline)")
+      ->type_name("URL")
+      ->group(net);
+  app.add_option("--http-leaflet", o.http_leaflet,
+                 "Where Leaflet is installed (Debian package libjs-leaflet)")
+      ->type_name("DIR")
+      ->capture_default_str()
+      ->group(net);
   app.add_option("--token-file", o.token_file,
                  "Clients must present one of the tokens in FILE (one a line) with session.auth")
       ->type_name("FILE")

@@ -17,6 +17,9 @@ namespace uavroute::server {
 struct NetworkOptions {
   std::string listen = "127.0.0.1:7878";
   std::string metrics;  // empty: no metrics endpoint
+  std::string http;     // empty: no live map
+  std::string http_tiles;
+  std::string http_leaflet = "/usr/share/javascript/leaflet";
   std::string token_file;
   std::string tls_cert;
   std::string tls_key;

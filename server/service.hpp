@@ -102,6 +102,24 @@ class Service {
   /// Forget a subscriber everywhere (its connection closed).
   void forget(const Subscriber* subscriber);
 
+  /// Runs f(const Mission&) under the mission's lock when `name` is a live
+  /// mission, and says whether it was (readers such as the live map: keep
+  /// f short, it holds the mission's changes back).
+  template <typename F>
+  bool with_live_mission(const std::string& name, F&& f) {
+    EntryPtr e;
+    {
+      std::lock_guard<std::mutex> g(registry_lock_);
+      const auto it = missions_.find(name);
+      if (it == missions_.end()) return false;
+      e = it->second;
+    }
+    std::lock_guard<std::mutex> lock(e->lock);
+    if (e->state != State::live) return false;
+    f(static_cast<const Mission&>(e->mission));
+    return true;
+  }
+
   ServiceStats& stats() { return stats_; }
   void record_latency(double ms) { stats_.latency.record(ms); }
 

@@ -38,6 +38,8 @@ add_executable(uavroute_tests
   core/best_search_test.cpp
   core/fleet_objective_test.cpp
   core/dubins_moves_test.cpp
+  core/geo_frame_test.cpp
+  core/leg_geometry_test.cpp
   incremental/forest_test.cpp
   incremental/mission_test.cpp
   incremental/plan_test.cpp
@@ -49,9 +51,10 @@ add_executable(uavroute_tests
   server/store_contract.cpp
   server/metrics_test.cpp
   server/net_units_test.cpp
+  server/formats_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_server
-  uavroute_net uavroute_oracles uavroute_source_root
+  uavroute_net uavroute_oracles uavroute_source_root PkgConfig::GeographicLib
   Catch2::Catch2
   uavroute_warnings)
 target_compile_definitions(uavroute_tests PRIVATE
@@ -111,6 +114,11 @@ add_test(NAME schema.problem COMMAND ${UAVROUTE_PYTHON} ${CMAKE_CURRENT_SOURCE_D
   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:uavroute>)
 
 add_subdirectory(layers)
+
+# The live map in headless Chromium (tests/browser/run.sh installs its driver).
+add_test(NAME browser.map COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh
+  $<TARGET_FILE:uavrouted> ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(browser.map PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 if(UAVROUTE_FUZZ)
   add_subdirectory(fuzz)

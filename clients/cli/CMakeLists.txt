@@ -7,6 +7,8 @@ add_library(uavroute_cli_support STATIC
   online_support.cpp
   route_table.cpp
   tsplib.cpp
+  map_output.cpp
+  svg_render.cpp
 )
 uavroute_layer(uavroute_cli_support clients)
 target_link_libraries(uavroute_cli_support
@@ -24,6 +26,7 @@ add_executable(uavroute
   query_commands.cpp
   watch_command.cpp
   replay_command.cpp
+  map_commands.cpp
 )
 target_link_libraries(uavroute PRIVATE uavroute_cli_support uavroute_core uavroute_warnings)
 target_compile_definitions(uavroute PRIVATE UAVROUTE_VERSION="${PROJECT_VERSION}")

@@ -12,6 +12,7 @@ namespace uavroute::cli {
 // Offline.
 void add_dubins_command(CLI::App& app, Context& ctx);
 void add_solve_command(CLI::App& app, Context& ctx);
+void add_map_commands(CLI::App& app, Context& ctx);  // render, import
 
 // Against a running uavrouted.
 void add_mission_commands(CLI::App& app, Context& ctx);  // mission create|list|delete

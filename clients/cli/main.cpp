@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
       ->type_name("FILE");
   add_dubins_command(app, ctx);
   add_solve_command(app, ctx);
+  add_map_commands(app, ctx);
   name_command_groups(app, "Offline commands");
   add_mission_commands(app, ctx);
   add_change_commands(app, ctx);

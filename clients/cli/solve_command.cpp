@@ -7,6 +7,7 @@
 #include <set>
 
 #include "clients/cli/commands.hpp"
+#include "clients/cli/map_output.hpp"
 #include "clients/cli/route_table.hpp"
 #include "clients/cli/tsplib.hpp"
 #include "core/error.hpp"
@@ -53,6 +54,13 @@ constexpr const char* kDescription =
     "best is the same run for the same --seed and --iterations; a time limit\n"
     "can only end that run earlier (--time-limit 0 --iterations N: N iterations\n"
     "whatever the machine's speed).\n"
+
+    "A problem in latitude and longitude: \"frame\": \"wgs84\" and \"origin\"?: {\"lat\",\n"
+    "\"lon\"} at the top, every position {\"lat\", \"lon\"} (degrees) and every heading in\n"
+    "degrees clockwise from north (docs/maps.md); the answer comes back so.\n"
+    "--format geojson prints the routes as a GeoJSON FeatureCollection (sampled\n"
+    "along their arcs), plan a QGroundControl plan (--uav ID, or --out-dir DIR for\n"
+    "all), svg a picture; --origin LAT,LON places a planar problem on the Earth.\n"
     "\n"
     "--tsplib FILE reads a TSPLIB EUC_2D instance as one UAV at the first city\n"
     "(r = 0) and adds its TSPLIB length (rounded edges). Bad input prints\n"
@@ -94,10 +102,14 @@ struct Options {
   std::string tsplib;
   std::string out;
   bool json = false;
+  std::string format = "table";
+  MapOutput map;
 };
 
-Problem read_problem(const Options& o) {
-  if (!o.tsplib.empty()) return problem_from_tsplib(read_text_file(o.tsplib, "--tsplib"));
+protocol::FramedProblem read_problem(const Options& o) {
+  if (!o.tsplib.empty()) {
+    return {problem_from_tsplib(read_text_file(o.tsplib, "--tsplib")), protocol::Frame{}};
+  }
   if (o.in.empty() && stdin_is_terminal()) {
     std::fprintf(stderr,
                  "uavroute solve: algorithm %s%s\n"
@@ -119,7 +131,7 @@ Problem read_problem(const Options& o) {
     // e.g. a number too large for a double (1e999): not a finite number.
     throw InputError("problem", std::string("bad number: ") + e.what());
   }
-  return protocol::problem_from_json(j);
+  return protocol::framed_problem_from_json(j);
 }
 
 void print_table(const Problem& problem, const nlohmann::json& out) {
@@ -146,7 +158,8 @@ void print_table(const Problem& problem, const nlohmann::json& out) {
 }
 
 int run(const Options& o) {
-  const Problem problem = read_problem(o);
+  const protocol::FramedProblem framed = read_problem(o);
+  const Problem& problem = framed.problem;
   BestOptions best = o.best;
   if (o.iterations > 0) best.iterations = o.iterations;
   if (best.time_limit == 0.0 && o.iterations == 0) {
@@ -154,13 +167,20 @@ int run(const Options& o) {
   }
   const Solution solution =
       o.algorithm == "best" ? solve_best(problem, best) : algorithms().at(o.algorithm)(problem);
-  nlohmann::json out = protocol::solution_to_json(problem, solution);
+  if (o.format == "geojson" || o.format == "plan" || o.format == "svg") {
+    MapOutput m = o.map;
+    m.format = o.format;
+    m.out = o.out;
+    return write_map(protocol::map_from_solution(problem, solution, framed.frame, o.algorithm),
+                     m);
+  }
+  nlohmann::json out = protocol::solution_to_json(problem, solution, framed.frame);
   if (!o.tsplib.empty()) out["tsplib_length"] = tsplib_length(problem, solution);
   if (!o.out.empty()) write_text_file(o.out, "--out", out.dump(2) + "\n");
-  if (o.json && o.out.empty()) {
+  if ((o.json || o.format == "json") && o.out.empty()) {
     const std::string dumped = out.dump(2) + "\n";
     std::fwrite(dumped.data(), 1, dumped.size(), stdout);
-  } else if (!o.json) {
+  } else if (!o.json && o.format != "json") {
     print_table(problem, out);
   }
   return kOk;
@@ -195,6 +215,10 @@ void add_solve_command(CLI::App& app, Context& ctx) {
   cmd->add_option("--iterations", o->iterations, "best: stop after N iterations")
       ->check(whole_number(1, 1'000'000'000'000))
       ->type_name("N");
+  cmd->add_option("--format", o->format, "table, json, geojson, plan or svg")
+      ->check(CLI::IsMember({"table", "json", "geojson", "plan", "svg"}))
+      ->capture_default_str();
+  add_map_output_options(cmd, o->map);
   on_run(cmd, ctx, [o] { return run(*o); });
 }
 

@@ -32,6 +32,9 @@ UAVROUTE_PACKAGES=(
   libclang-rt-14-dev
   libpqxx-dev
   postgresql
+  libgeographiclib-dev
+  libjs-leaflet
+  chromium
 )
 
 uavroute_missing_packages() {

@@ -7,6 +7,11 @@ add_library(uavroute_protocol STATIC
   read.cpp
   values_json.cpp
   methods.cpp
+  frame_json.cpp
+  map_view.cpp
+  geojson.cpp
+  geojson_read.cpp
+  qgc_plan.cpp
 )
 uavroute_layer(uavroute_protocol server/protocol)
 target_link_libraries(uavroute_protocol

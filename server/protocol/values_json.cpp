@@ -34,80 +34,126 @@ Command create_from_json(const json& p) {
   return c;
 }
 
-Uav uav_members(const json& j, const std::string& where) {
+Uav uav_members(const json& j, const std::string& where, const Frame& frame) {
+  frame.refuse_other_keys(j, where);
   Uav u;
   u.id = read_string(j, where, "id");
-  u.pose = read_pose(j, where, false);
+  u.pose = frame.read_pose(j, where, false);
   u.turn_radius = read_number(j, where, "turn_radius", 0.0);
   u.fixed_cost = read_number(j, where, "fixed_cost", 0.0);
   if (j.contains("home")) {
     const std::string w = field_path(where, "home");
-    require_object(j.at("home"), w, {"x", "y", "heading"});
-    u.home = read_pose(j.at("home"), w, false);
+    frame.refuse_other_keys(j.at("home"), w);
+    if (frame.geographic()) {
+      require_object(j.at("home"), w, {"lat", "lon", "heading"});
+    } else {
+      require_object(j.at("home"), w, {"x", "y", "heading"});
+    }
+    u.home = frame.read_pose(j.at("home"), w, false);
   }
   return u;
 }
 
 }  // namespace
 
-Uav uav_from_json(const json& j, const std::string& where) {
-  require_object(j, where, {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home"});
-  return uav_members(j, where);
+Uav uav_from_json(const json& j, const std::string& where, const Frame& frame) {
+  frame.refuse_other_keys(j, where);
+  if (frame.geographic()) {
+    require_object(j, where, {"id", "lat", "lon", "heading", "turn_radius", "fixed_cost", "home"});
+  } else {
+    require_object(j, where, {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home"});
+  }
+  return uav_members(j, where, frame);
 }
 
-Uav problem_uav_from_json(const json& j, const std::string& where) {
-  require_object(
-      j, where,
-      {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home", "speed", "max_length"});
-  Uav u = uav_members(j, where);
+Uav problem_uav_from_json(const json& j, const std::string& where, const Frame& frame) {
+  frame.refuse_other_keys(j, where);
+  if (frame.geographic()) {
+    require_object(j, where,
+                   {"id", "lat", "lon", "heading", "turn_radius", "fixed_cost", "home", "speed",
+                    "max_length"});
+  } else {
+    require_object(
+        j, where,
+        {"id", "x", "y", "heading", "turn_radius", "fixed_cost", "home", "speed", "max_length"});
+  }
+  Uav u = uav_members(j, where, frame);
   u.speed = read_number(j, where, "speed", 1.0);
   if (j.contains("max_length")) u.max_length = read_number(j, where, "max_length");
   return u;
 }
 
-json uav_to_json(const Uav& u) {
-  json j = {{"id", u.id},
-            {"x", u.pose.x},
-            {"y", u.pose.y},
-            {"heading", u.pose.heading},
-            {"turn_radius", u.turn_radius}};
+json uav_to_json(const Uav& u, const Frame& frame) {
+  json j = {{"id", u.id}};
+  frame.put_point(j, u.pose.point());
+  j["heading"] = frame.heading_out(u.pose.point(), u.pose.heading);
+  j["turn_radius"] = u.turn_radius;
   if (u.fixed_cost != 0.0) j["fixed_cost"] = u.fixed_cost;
-  if (u.home) j["home"] = pose_to_json(*u.home);
+  if (u.home) {
+    json h;
+    frame.put_point(h, u.home->point());
+    h["heading"] = frame.heading_out(u.home->point(), u.home->heading);
+    j["home"] = h;
+  }
   if (u.speed != 1.0) j["speed"] = u.speed;
   if (u.max_length) j["max_length"] = *u.max_length;
   return j;
 }
 
-Destination destination_from_json(const json& j, const std::string& where) {
-  require_object(j, where, {"id", "x", "y"});
-  return {read_string(j, where, "id"), {read_number(j, where, "x"), read_number(j, where, "y")}};
+Destination destination_from_json(const json& j, const std::string& where, const Frame& frame) {
+  frame.refuse_other_keys(j, where);
+  if (frame.geographic()) {
+    require_object(j, where, {"id", "lat", "lon"});
+  } else {
+    require_object(j, where, {"id", "x", "y"});
+  }
+  Destination d;
+  d.id = read_string(j, where, "id");
+  d.at = frame.read_point(j, where);
+  return d;
 }
 
-Destination problem_destination_from_json(const json& j, const std::string& where) {
-  require_object(j, where, {"id", "x", "y", "priority"});
-  Destination d{read_string(j, where, "id"),
-                {read_number(j, where, "x"), read_number(j, where, "y")}};
+Destination problem_destination_from_json(const json& j, const std::string& where,
+                                          const Frame& frame) {
+  frame.refuse_other_keys(j, where);
+  if (frame.geographic()) {
+    require_object(j, where, {"id", "lat", "lon", "priority"});
+  } else {
+    require_object(j, where, {"id", "x", "y", "priority"});
+  }
+  Destination d;
+  d.id = read_string(j, where, "id");
+  d.at = frame.read_point(j, where);
   d.priority =
       static_cast<std::uint32_t>(read_integer(j, where, "priority", 0, limits::kMaxPriority, 1));
   return d;
 }
 
-json destination_to_json(const Destination& d) {
-  json j = {{"id", d.id}, {"x", d.at.x}, {"y", d.at.y}};
+json destination_to_json(const Destination& d, const Frame& frame) {
+  json j = {{"id", d.id}};
+  frame.put_point(j, d.at);
   if (d.priority != 1) j["priority"] = d.priority;
   return j;
 }
 
 Problem problem_from_json(const json& j) {
-  require_object(j, "", {"uavs", "destinations", "terminals", "max_uavs", "objective"});
-  Problem p;
+  return framed_problem_from_json(j).problem;
+}
+
+FramedProblem framed_problem_from_json(const json& j) {
+  require_object(j, "",
+                 {"frame", "origin", "uavs", "destinations", "terminals", "max_uavs", "objective"});
+  FramedProblem out;
   const json& uavs = read_array(j, "", "uavs");
+  out.frame = frame_from_json(j, uavs.empty() ? nullptr : &uavs[0]);
+  const Frame& frame = out.frame;
+  Problem& p = out.problem;
   for (std::size_t i = 0; i < uavs.size(); ++i)
-    p.uavs.push_back(problem_uav_from_json(uavs[i], index_path("uavs", i)));
+    p.uavs.push_back(problem_uav_from_json(uavs[i], index_path("uavs", i), frame));
   const json& dests = read_array(j, "", "destinations");
   for (std::size_t i = 0; i < dests.size(); ++i)
     p.destinations.push_back(
-        problem_destination_from_json(dests[i], index_path("destinations", i)));
+        problem_destination_from_json(dests[i], index_path("destinations", i), frame));
   if (j.contains("objective")) {
     const std::string name = read_string(j, "", "objective");
     const auto kind = objective_from_name(name);
@@ -116,7 +162,7 @@ Problem problem_from_json(const json& j) {
   }
   const json& terminals = read_array(j, "", "terminals");
   for (std::size_t i = 0; i < terminals.size(); ++i) {
-    const Destination d = destination_from_json(terminals[i], index_path("terminals", i));
+    const Destination d = destination_from_json(terminals[i], index_path("terminals", i), frame);
     p.terminals.push_back({d.id, d.at});
   }
   if (j.contains("max_uavs")) {
@@ -127,37 +173,41 @@ Problem problem_from_json(const json& j) {
   } catch (const Error& e) {
     throw from_core(e);
   }
-  return p;
+  return out;
 }
 
-json problem_to_json(const Problem& p) {
+json problem_to_json(const Problem& p, const Frame& frame) {
   json uavs = json::array(), dests = json::array(), terms = json::array();
   for (const Uav& u : p.uavs)
-    uavs.push_back(uav_to_json(u));
+    uavs.push_back(uav_to_json(u, frame));
   for (const Destination& d : p.destinations)
-    dests.push_back(destination_to_json(d));
+    dests.push_back(destination_to_json(d, frame));
   for (const Terminal& t : p.terminals)
-    terms.push_back({{"id", t.id}, {"x", t.at.x}, {"y", t.at.y}});
+    terms.push_back(destination_to_json({t.id, t.at}, frame));
   json j = {{"uavs", uavs}, {"destinations", dests}};
+  if (frame.geographic()) frame.describe(j);
   if (!p.terminals.empty()) j["terminals"] = terms;
   if (p.max_uavs) j["max_uavs"] = *p.max_uavs;
   if (p.objective != ObjectiveKind::total) j["objective"] = objective_name(p.objective);
   return j;
 }
 
-json solution_to_json(const Problem& problem, const Solution& s) {
+json solution_to_json(const Problem& problem, const Solution& s, const Frame& frame) {
   json routes = json::array();
   for (const Route& r : s.routes) {
     json seq = json::array();
     for (std::size_t d : r.sequence)
       seq.push_back(problem.destinations[d].id);
     const std::string end = r.terminal ? problem.terminals[*r.terminal].id : "home";
+    const Point end_at =
+        r.terminal ? problem.terminals[*r.terminal].at : problem.uavs[r.uav].home_pose().point();
     json legs = json::array();
     for (const Leg& l : r.legs) {
+      const Point at = l.to == Leg::kEnd ? end_at : problem.destinations[l.to].at;
       legs.push_back({{"to", l.to == Leg::kEnd ? end : problem.destinations[l.to].id},
                       {"word", std::string(word_name(l.word))},
                       {"length", l.length},
-                      {"arrival_heading", l.arrival_heading}});
+                      {"arrival_heading", frame.heading_out(at, l.arrival_heading)}});
     }
     json route = {{"uav", problem.uavs[r.uav].id},
                   {"sequence", seq},
@@ -180,6 +230,7 @@ json solution_to_json(const Problem& problem, const Solution& s) {
               {"cost", s.cost},           {"lower_bound", s.lower_bound},
               {"total_length", total},    {"makespan", longest},
               {"routes", routes},         {"unassigned", unassigned}};
+  if (frame.geographic()) frame.describe(out);
   // gap = cost / lower bound − 1: how far from optimal, at worst.
   out["gap"] = s.lower_bound > 0 ? json(s.cost / s.lower_bound - 1.0) : json(nullptr);
   return out;

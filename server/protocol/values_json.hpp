@@ -13,27 +13,40 @@
 #include "core/problem.hpp"
 #include "incremental/commands.hpp"
 #include "incremental/mission.hpp"
+#include "server/protocol/frame_json.hpp"
 
 namespace uavroute::protocol {
 
 using nlohmann::json;
 
-Uav uav_from_json(const json& j, const std::string& where);
-json uav_to_json(const Uav& u);
-Destination destination_from_json(const json& j, const std::string& where);
-json destination_to_json(const Destination& d);
+/// A UAV or destination in `frame` (docs/protocol.md, "Frames"): positions
+/// and headings converted to the plane.
+Uav uav_from_json(const json& j, const std::string& where, const Frame& frame = {});
+json uav_to_json(const Uav& u, const Frame& frame = {});
+Destination destination_from_json(const json& j, const std::string& where,
+                                  const Frame& frame = {});
+json destination_to_json(const Destination& d, const Frame& frame = {});
 /// The same in a `solve` problem, which also carries the fleet's fields:
 /// a UAV's speed and max_length, a destination's priority (missions do not
 /// take them yet: unknown fields there).
-Uav problem_uav_from_json(const json& j, const std::string& where);
-Destination problem_destination_from_json(const json& j, const std::string& where);
+Uav problem_uav_from_json(const json& j, const std::string& where, const Frame& frame = {});
+Destination problem_destination_from_json(const json& j, const std::string& where,
+                                          const Frame& frame = {});
 
-/// A problem for `solve`: {uavs, destinations?, terminals?, max_uavs?,
-/// objective?}.
-/// Validated (core validate: ids, ranges); errors name the field.
+/// A problem and the frame it was given in.
+struct FramedProblem {
+  Problem problem;  // in the plane (metres, radians)
+  Frame frame;
+};
+/// A problem for `solve`: {frame?, origin?, uavs, destinations?,
+/// terminals?, max_uavs?, objective?}. Validated (core validate: ids,
+/// ranges); errors name the field.
+FramedProblem framed_problem_from_json(const json& j);
 Problem problem_from_json(const json& j);
-json problem_to_json(const Problem& p);
-json solution_to_json(const Problem& problem, const Solution& solution);
+json problem_to_json(const Problem& p, const Frame& frame = {});
+/// The solution in `frame`: arrival headings in its unit, and its
+/// description ("frame", "origin") at the top.
+json solution_to_json(const Problem& problem, const Solution& solution, const Frame& frame = {});
 
 /// The typed command of a mutating method from its params (which may hold
 /// `mission` besides the command's own fields). Types and shapes are
