@@ -22,9 +22,9 @@ LatLon direct(const LatLon& from, double azi, double d) {
 }
 
 struct Row {
-  double radial = 0.0;  // |geodesic − plane| of the distance from the origin, m (worst)
-  double leg = 0.0;     // worst relative error of a 1 km leg there, any direction
-  double heading = 0.0; // worst angle between true north and the plane's +y, degrees
+  double radial = 0.0;   // |geodesic − plane| of the distance from the origin, m (worst)
+  double leg = 0.0;      // worst relative error of a 1 km leg there, any direction
+  double heading = 0.0;  // worst angle between true north and the plane's +y, degrees
 };
 
 Row measure(double d) {
@@ -48,8 +48,9 @@ Row measure(double d) {
 }
 
 int run() {
-  std::printf("| distance from the origin | distance error (worst) | relative | a 1 km leg there | "
-              "true north vs the plane's +y |\n|---|---|---|---|---|\n");
+  std::printf(
+      "| distance from the origin | distance error (worst) | relative | a 1 km leg there | "
+      "true north vs the plane's +y |\n|---|---|---|---|---|\n");
   for (double d : {10e3, 50e3, 200e3, 500e3, 990e3}) {  // 1,000 km is the limit
     const Row r = measure(d);
     std::printf("| %.0f km | %.4g m | %.2g | %.3g m | %.2f° |\n", d / 1000, r.radial, r.radial / d,

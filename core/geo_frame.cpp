@@ -95,8 +95,7 @@ LatLon GeoFrame::to_geo(const Point& p, const std::string& field) const {
   return out;
 }
 
-Angle GeoFrame::heading_to_plane(const LatLon& at, double degrees,
-                                 const std::string& field) const {
+Angle GeoFrame::heading_to_plane(const LatLon& at, double degrees, const std::string& field) const {
   if (!std::isfinite(degrees)) bad(field, "must be finite");
   if (std::fabs(degrees) > kMaxHeadingDegrees) {
     bad(field, "a heading is in degrees clockwise from north, within [-360, 360]");

@@ -64,12 +64,13 @@ DubinsPath leg_path(const Pose& from, double radius, const FlownLeg& leg);
 
 /// The paths of a route's legs, each from the previous leg's target with
 /// its arrival heading (the first from `start`).
-std::vector<DubinsPath> route_paths(const Pose& start, double radius, std::span<const FlownLeg> legs);
+std::vector<DubinsPath> route_paths(const Pose& start, double radius,
+                                    std::span<const FlownLeg> legs);
 
 struct SampleSpacing {
   Length arc = 0.0;  // > 0 and finite: the most metres between points along arcs
   Length straight = std::numeric_limits<double>::infinity();  // along straights
-  std::size_t max_interior = 100'000;  // interior points at most
+  std::size_t max_interior = 100'000;                         // interior points at most
 };
 
 struct Polyline {

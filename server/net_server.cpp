@@ -134,7 +134,7 @@ bool NetServer::serve(Service& service) {
     });
   };
   wait_signal();
-  io_.run();  // returns once the listener, the sessions and the timers are gone
+  io_.run();               // returns once the listener, the sessions and the timers are gone
   if (map_) map_->stop();  // its poller reads the service, which goes first
   // Requests still running hold no connection any more; give them one
   // more grace to finish (their changes are durable either way).

@@ -19,9 +19,9 @@
 #include <optional>
 #include <vector>
 
+#include "server/http/map_http.hpp"
 #include "server/listener.hpp"
 #include "server/memory_trim.hpp"
-#include "server/http/map_http.hpp"
 #include "server/metrics_http.hpp"
 #include "server/options.hpp"
 #include "server/tokens.hpp"

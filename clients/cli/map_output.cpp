@@ -29,8 +29,8 @@ protocol::MapView on_earth(const protocol::MapView& v, const MapOutput& o) {
 std::string file_name(const std::string& id) {
   std::string out;
   for (char ch : id) {
-    const bool safe = std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ||
-                      ch == '.';
+    const bool safe =
+        std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
     out += safe ? ch : '_';
   }
   if (out.empty() || out[0] == '.') out = "_" + out;
@@ -43,8 +43,7 @@ void add_map_output_options(CLI::App* cmd, MapOutput& o) {
   cmd->add_option("--uav", o.uav, "plan: the UAV whose plan to write")->type_name("ID");
   cmd->add_option("--out-dir", o.out_dir, "plan: write DIR/UAV.plan for every UAV")
       ->type_name("DIR");
-  cmd->add_option("--origin", o.origin,
-                  "a planar map's (0, 0) on the Earth, for GeoJSON and plans")
+  cmd->add_option("--origin", o.origin, "a planar map's (0, 0) on the Earth, for GeoJSON and plans")
       ->type_name("LAT,LON");
   cmd->add_option("--altitude", o.plan.altitude, "plan: waypoint altitude above home (m)")
       ->check(number_in(0, 100000))
@@ -53,8 +52,9 @@ void add_map_output_options(CLI::App* cmd, MapOutput& o) {
                   "plan: a waypoint each time the planned arcs turn this many degrees (0: none)")
       ->check(number_in(0, 360))
       ->capture_default_str();
-  cmd->add_flag_callback("--no-takeoff", [&o] { o.plan.takeoff = false; },
-                         "plan: no take-off item, even for a UAV at its home");
+  cmd->add_flag_callback(
+      "--no-takeoff", [&o] { o.plan.takeoff = false; },
+      "plan: no take-off item, even for a UAV at its home");
 }
 
 int write_map(const protocol::MapView& view, const MapOutput& o) {

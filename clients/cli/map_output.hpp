@@ -13,11 +13,11 @@
 namespace uavroute::cli {
 
 struct MapOutput {
-  std::string format;  // geojson, plan, svg
-  std::string out;     // -o FILE (stdout when empty)
-  std::string out_dir; // plan: one file per UAV here
-  std::string uav;     // plan: this UAV only
-  std::string origin;  // LAT,LON: places a planar map on the Earth
+  std::string format;   // geojson, plan, svg
+  std::string out;      // -o FILE (stdout when empty)
+  std::string out_dir;  // plan: one file per UAV here
+  std::string uav;      // plan: this UAV only
+  std::string origin;   // LAT,LON: places a planar map on the Earth
   protocol::PlanOptions plan;
 };
 

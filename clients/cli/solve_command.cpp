@@ -171,8 +171,7 @@ int run(const Options& o) {
     MapOutput m = o.map;
     m.format = o.format;
     m.out = o.out;
-    return write_map(protocol::map_from_solution(problem, solution, framed.frame, o.algorithm),
-                     m);
+    return write_map(protocol::map_from_solution(problem, solution, framed.frame, o.algorithm), m);
   }
   nlohmann::json out = protocol::solution_to_json(problem, solution, framed.frame);
   if (!o.tsplib.empty()) out["tsplib_length"] = tsplib_length(problem, solution);

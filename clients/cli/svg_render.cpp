@@ -22,11 +22,20 @@ std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -117,7 +126,8 @@ std::string render_svg(const MapView& v, const SvgOptions& o) {
   std::ostringstream out;
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << o.width << "\" height=\""
       << o.height << "\" viewBox=\"0 0 " << o.width << ' ' << o.height
-      << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"#f8f8f4\"/>\n";
+      << "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" "
+         "fill=\"#f8f8f4\"/>\n";
   const double gap = v.lower_bound > 0 ? (v.cost / v.lower_bound - 1.0) * 100.0 : 0.0;
   out << "<text x=\"40\" y=\"24\" font-size=\"16\">" << escape(v.mission)
       << (v.version ? "  version " + std::to_string(*v.version) : std::string()) << "  cost "
@@ -152,9 +162,9 @@ std::string render_svg(const MapView& v, const SvgOptions& o) {
     const double deg = v.geographic ? u.heading : 90.0 - u.heading * 180.0 / kPi;
     out << "<rect class=\"home\" x=\"" << num(c.x(h) - 5) << "\" y=\"" << num(c.y(h) - 5)
         << "\" width=\"10\" height=\"10\" fill=\"none\" stroke=\"" << colour[u.id] << "\"/>\n"
-        << "<path class=\"uav\" data-uav=\"" << escape(u.id) << "\" d=\"M0,-10L6,7L0,3L-6,7Z\" fill=\""
-        << colour[u.id] << "\" transform=\"translate(" << num(c.x(p)) << ',' << num(c.y(p))
-        << ") rotate(" << num(deg) << ")\"/>\n"
+        << "<path class=\"uav\" data-uav=\"" << escape(u.id)
+        << "\" d=\"M0,-10L6,7L0,3L-6,7Z\" fill=\"" << colour[u.id] << "\" transform=\"translate("
+        << num(c.x(p)) << ',' << num(c.y(p)) << ") rotate(" << num(deg) << ")\"/>\n"
         << "<text x=\"" << num(c.x(p) + 9) << "\" y=\"" << num(c.y(p) + 14)
         << "\" font-size=\"12\" font-weight=\"bold\" fill=\"" << colour[u.id] << "\">"
         << escape(u.id) << "</text>\n";

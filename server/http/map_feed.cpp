@@ -40,8 +40,8 @@ protocol::MapView map_from_mission(const std::string& name, const Problem& probl
     legs.reserve(r.legs.size());
     for (const MissionLeg& l : r.legs) {
       const auto d = at.find(l.to);
-      legs.push_back({d == at.end() ? u.home_pose().point() : d->second, l.word,
-                      l.arrival_heading});
+      legs.push_back(
+          {d == at.end() ? u.home_pose().point() : d->second, l.word, l.arrival_heading});
     }
     MapView::Route out;
     out.uav = r.uav;
@@ -70,8 +70,8 @@ protocol::MapView map_from_mission(const std::string& name, const Problem& probl
 
 MapFeed::MapFeed(Service& service, std::string tiles)
     : service_(service),
-      hello_(protocol::dump({{"type", "hello"},
-                             {"tiles", tiles.empty() ? json(nullptr) : json(tiles)}})) {}
+      hello_(protocol::dump(
+          {{"type", "hello"}, {"tiles", tiles.empty() ? json(nullptr) : json(tiles)}})) {}
 
 std::string MapFeed::view_message(const std::string& name) {
   Problem problem;
@@ -110,8 +110,7 @@ std::vector<std::string> MapFeed::poll() {
       views_[name] = msg;
       out.push_back(std::move(msg));
     } catch (const std::exception& e) {
-      spdlog::warn("map: mission '{}' could not be drawn: {}", protocol::printable(name),
-                   e.what());
+      spdlog::warn("map: mission '{}' could not be drawn: {}", protocol::printable(name), e.what());
       versions_[name] = version;  // not again until it changes
     }
   }

@@ -49,9 +49,9 @@ class MapFeed {
   Service& service_;
   std::string hello_;
   std::mutex lock_;
-  std::string list_;                                     // the last mission list message
-  std::map<std::string, std::uint64_t> versions_;        // mission → version drawn
-  std::map<std::string, std::string> views_;             // mission → its message
+  std::string list_;                               // the last mission list message
+  std::map<std::string, std::uint64_t> versions_;  // mission → version drawn
+  std::map<std::string, std::string> views_;       // mission → its message
 };
 
 }  // namespace uavroute::server

@@ -29,8 +29,8 @@ MapFiles MapFiles::load(const std::string& leaflet_dir) {
     f.by_path[std::string(p.path)] = {type_of(std::string(p.path)), std::string(p.body)};
   // Leaflet as Debian installs it, read once at start; a page without it
   // would be blank, so its absence stops the start.
-  for (const char* name : {"leaflet.js", "leaflet.css", "images/layers.png",
-                           "images/layers-2x.png"}) {
+  for (const char* name :
+       {"leaflet.js", "leaflet.css", "images/layers.png", "images/layers-2x.png"}) {
     const std::string file = leaflet_dir + "/" + name;
     std::ifstream in(file, std::ios::binary);
     if (!in) {

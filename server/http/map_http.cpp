@@ -33,8 +33,9 @@ class MapSocket : public std::enable_shared_from_this<MapSocket> {
     });
   }
   void send(std::string msg) {
-    asio::post(ws_.get_executor(),
-               [self = shared_from_this(), m = std::move(msg)]() mutable { self->queue(std::move(m)); });
+    asio::post(ws_.get_executor(), [self = shared_from_this(), m = std::move(msg)]() mutable {
+      self->queue(std::move(m));
+    });
   }
   void close() {
     asio::post(ws_.get_executor(), [self = shared_from_this()] {
@@ -69,7 +70,7 @@ class MapSocket : public std::enable_shared_from_this<MapSocket> {
   }
   void read() {
     ws_.async_read(in_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
-      if (ec) return;  // closed, or a message over the limit
+      if (ec) return;                       // closed, or a message over the limit
       self->in_.consume(self->in_.size());  // the page has nothing to say
       self->read();
     });
@@ -113,7 +114,8 @@ class MapConnection : public std::enable_shared_from_this<MapConnection> {
     const std::string_view path = target.substr(0, target.find('?'));
     const auto auth = req.find(http::field::authorization);
     const std::string_view header =
-        auth == req.end() ? std::string_view() : std::string_view(auth->value().data(), auth->value().size());
+        auth == req.end() ? std::string_view()
+                          : std::string_view(auth->value().data(), auth->value().size());
     res_ = {};
     res_.version(req.version());
     res_.keep_alive(req.keep_alive());
@@ -128,7 +130,8 @@ class MapConnection : public std::enable_shared_from_this<MapConnection> {
       server_.open_socket(socket);
       socket->start(req);
       return;
-    } else if (const auto it = server_.files().by_path.find(std::string(path == "/" ? "/index.html" : path));
+    } else if (const auto it =
+                   server_.files().by_path.find(std::string(path == "/" ? "/index.html" : path));
                it != server_.files().by_path.end()) {
       reply(http::status::ok, it->second.first, it->second.second);
       res_.set(http::field::cache_control, "no-cache");
@@ -136,14 +139,15 @@ class MapConnection : public std::enable_shared_from_this<MapConnection> {
       reply(http::status::not_found, "text/plain", "not found\n");
     }
     res_.prepare_payload();
-    http::async_write(stream_, res_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
-      if (ec || !self->res_.keep_alive()) {
-        beast::error_code ignored;
-        self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
-        return;
-      }
-      self->read();
-    });
+    http::async_write(stream_, res_,
+                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                        if (ec || !self->res_.keep_alive()) {
+                          beast::error_code ignored;
+                          self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+                          return;
+                        }
+                        self->read();
+                      });
   }
 
   void reply(http::status status, const std::string& type, const std::string& body) {

@@ -48,8 +48,8 @@ Pose Frame::read_pose(const json& j, const std::string& where, bool heading_requ
   refuse_other_keys(j, where);
   if (!geo_) return protocol::read_pose(j, where, heading_required);
   const LatLon p = read_lat_lon(j, where);
-  const double deg = heading_required ? read_number(j, where, "heading")
-                                      : read_number(j, where, "heading", 0.0);
+  const double deg =
+      heading_required ? read_number(j, where, "heading") : read_number(j, where, "heading", 0.0);
   return checked([&] { return geo_->pose_to_plane(p, deg, where); });
 }
 

@@ -68,17 +68,17 @@ json geojson_from_map(const MapView& v) {
   for (std::size_t i = 0; i < v.routes.size(); ++i) {
     const MapView::Route& r = v.routes[i];
     if (r.line.empty()) continue;
-    json props = {{"kind", "route"},          {"uav", r.uav},       {"order", r.sequence},
-                  {"stops", r.sequence.size()}, {"length", r.length}, {"capped", r.capped}};
+    json props = {{"kind", "route"},     {"uav", r.uav},
+                  {"order", r.sequence}, {"stops", r.sequence.size()},
+                  {"length", r.length},  {"capped", r.capped}};
     if (r.time) props["time"] = *r.time;
     features.push_back(
         {{"type", "Feature"}, {"geometry", line_geometry(r.line)}, {"properties", props}});
   }
   for (const MapView::Uav& u : v.uavs) {
-    features.push_back(point_feature(u.at, {{"kind", "uav"},
-                                            {"uav", u.id},
-                                            {"heading", u.heading},
-                                            {"turn_radius", u.turn_radius}}));
+    features.push_back(point_feature(
+        u.at,
+        {{"kind", "uav"}, {"uav", u.id}, {"heading", u.heading}, {"turn_radius", u.turn_radius}}));
   }
   for (const MapView::Destination& d : v.destinations) {
     if (d.uav.empty()) continue;

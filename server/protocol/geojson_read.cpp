@@ -14,8 +14,8 @@ namespace {
 constexpr int kMaxNesting = 8;  // GeometryCollections inside each other
 
 const std::set<std::string, std::less<>> kGeometryTypes = {
-    "Point",        "MultiPoint",   "LineString",        "MultiLineString",
-    "Polygon",      "MultiPolygon", "GeometryCollection"};
+    "Point",   "MultiPoint",   "LineString",        "MultiLineString",
+    "Polygon", "MultiPolygon", "GeometryCollection"};
 
 class PointReader {
  public:

@@ -77,8 +77,7 @@ MapView map_from_solution(const Problem& problem, const Solution& solution, cons
   }
   for (std::size_t i = 0; i < problem.destinations.size(); ++i) {
     const Destination& d = problem.destinations[i];
-    v.destinations.push_back(
-        {d.id, frame.coordinates(d.at), served[i].first, served[i].second});
+    v.destinations.push_back({d.id, frame.coordinates(d.at), served[i].first, served[i].second});
     if (served[i].first.empty()) v.unassigned.push_back({d.id, "no route serves it"});
   }
   return v;
@@ -165,8 +164,11 @@ json map_to_json(const MapView& v) {
     json line = json::array();
     for (const Coord& c : r.line)
       line.push_back(coord(c));
-    json j = {{"uav", r.uav},        {"sequence", r.sequence}, {"length", r.length},
-              {"line", std::move(line)}, {"capped", r.capped}};
+    json j = {{"uav", r.uav},
+              {"sequence", r.sequence},
+              {"length", r.length},
+              {"line", std::move(line)},
+              {"capped", r.capped}};
     if (r.time) j["time"] = *r.time;
     routes.push_back(std::move(j));
   }

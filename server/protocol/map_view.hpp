@@ -47,10 +47,10 @@ struct MapView {
   struct Route {
     std::string uav;
     std::vector<std::string> sequence;
-    double length = 0.0;        // metres
-    std::optional<double> time; // seconds, when the UAV's speed is known
-    std::vector<Coord> line;    // sampled along the flown legs
-    bool capped = false;        // the line is coarser than asked (core/leg_geometry.hpp)
+    double length = 0.0;         // metres
+    std::optional<double> time;  // seconds, when the UAV's speed is known
+    std::vector<Coord> line;     // sampled along the flown legs
+    bool capped = false;         // the line is coarser than asked (core/leg_geometry.hpp)
   };
 
   bool geographic = false;

@@ -23,8 +23,7 @@ using nlohmann::json;
 /// and headings converted to the plane.
 Uav uav_from_json(const json& j, const std::string& where, const Frame& frame = {});
 json uav_to_json(const Uav& u, const Frame& frame = {});
-Destination destination_from_json(const json& j, const std::string& where,
-                                  const Frame& frame = {});
+Destination destination_from_json(const json& j, const std::string& where, const Frame& frame = {});
 json destination_to_json(const Destination& d, const Frame& frame = {});
 /// The same in a `solve` problem, which also carries the fleet's fields:
 /// a UAV's speed and max_length, a destination's priority (missions do not

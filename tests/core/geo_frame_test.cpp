@@ -25,12 +25,12 @@ LatLon direct(const LatLon& from, double azi, double d) {
 }
 
 const LatLon kOrigins[] = {
-    {47.3769, 8.5417},    // Zürich
-    {0.0, 0.0},           // the equator
-    {-33.8688, 151.2093}, // Sydney
-    {69.6492, 18.9553},   // Tromsø
-    {64.8378, -147.7164}, // Fairbanks
-    {-16.5, 179.9},       // Fiji, by the antimeridian
+    {47.3769, 8.5417},     // Zürich
+    {0.0, 0.0},            // the equator
+    {-33.8688, 151.2093},  // Sydney
+    {69.6492, 18.9553},    // Tromsø
+    {64.8378, -147.7164},  // Fairbanks
+    {-16.5, 179.9},        // Fiji, by the antimeridian
 };
 
 std::string field_of(const std::function<void()>& f) {
@@ -126,8 +126,7 @@ TEST_CASE("geo frame: out-of-range positions and headings name their field", "[g
   CHECK(field_of([&] { f.to_plane({47.0, 1e9}, "destinations[0]"); }) == "destinations[0].lon");
   // Buenos Aires is not part of a Zürich mission.
   CHECK(field_of([&] { f.to_plane({-34.6, -58.4}, "destinations[2]"); }) == "destinations[2]");
-  CHECK(field_of([&] { f.heading_to_plane(kOrigins[0], 400.0, "uav.heading"); }) ==
-        "uav.heading");
+  CHECK(field_of([&] { f.heading_to_plane(kOrigins[0], 400.0, "uav.heading"); }) == "uav.heading");
   CHECK(field_of([&] { f.pose_to_plane(kOrigins[0], std::nan(""), "uav"); }) == "uav.heading");
   CHECK(field_of([&] { f.to_geo({1e7, 0.0}); }) == "position");
   CHECK(field_of([&] { f.to_plane({90.0, 8.0}); }) == "position");  // the pole: 4,700 km away

@@ -94,8 +94,7 @@ TEST_CASE("leg geometry: sampled points lie on the Dubins path to 1e-6 r", "[geo
   }
 }
 
-TEST_CASE("leg geometry: arcs at r/4 never need more than 76 interior points a leg",
-          "[geometry]") {
+TEST_CASE("leg geometry: arcs at r/4 never need more than 76 interior points a leg", "[geometry]") {
   std::mt19937_64 rng(3);
   const std::vector<DubinsPath> paths = random_paths(rng, 5.0, 0.0);
   const Polyline line = sample_paths(paths, {.arc = 1.25, .max_interior = 76 * paths.size()});
@@ -103,11 +102,10 @@ TEST_CASE("leg geometry: arcs at r/4 never need more than 76 interior points a l
   CHECK(line.arc_spacing == 1.25);
 }
 
-TEST_CASE("leg geometry: a 20,000 km leg with a 1 cm radius is capped, and says so",
-          "[geometry]") {
+TEST_CASE("leg geometry: a 20,000 km leg with a 1 cm radius is capped, and says so", "[geometry]") {
   const DubinsPath leg = dubins_shortest({-1e7, 0, 0}, {1e7, 0, kPi}, 0.01);
-  const Polyline line = sample_paths(std::span(&leg, 1),
-                                     {.arc = 0.0025, .straight = 0.0025, .max_interior = 1000});
+  const Polyline line =
+      sample_paths(std::span(&leg, 1), {.arc = 0.0025, .straight = 0.0025, .max_interior = 1000});
   CHECK(line.capped);
   CHECK(line.points.size() <= 1000 + 4);
   CHECK(line.arc_spacing > 0.0025);
@@ -128,7 +126,8 @@ TEST_CASE("leg geometry: a route rebuilt from its legs flies their lengths throu
   p.uavs.push_back({"b", {2000, 2000, 2.0}, 0.0, 0.0, Pose{1900, 2000, 0}});
   for (int i = 0; i < 30; ++i)
     p.destinations.push_back({"d" + std::to_string(i), {u(rng), u(rng)}});
-  const Solution s = solve_best(p, BestOptions{.headings = 8, .search_ms = 20});
+  const Solution s =
+      solve_best(p, BestOptions{.headings = 8, .time_limit = 0.0, .iterations = 200});
   for (const Route& route : s.routes) {
     const Uav& uav = p.uavs[route.uav];
     std::vector<FlownLeg> legs;

@@ -43,7 +43,8 @@ struct Solved {
 
 Solved solve_geo(const json& input) {
   Solved s{input, framed_problem_from_json(input), {}, {}};
-  s.solution = solve_best(s.fp.problem, BestOptions{.headings = 8, .search_ms = 30});
+  s.solution =
+      solve_best(s.fp.problem, BestOptions{.headings = 8, .time_limit = 0.0, .iterations = 200});
   s.view = map_from_solution(s.fp.problem, s.solution, s.fp.frame, "test");
   return s;
 }
@@ -62,10 +63,10 @@ TEST_CASE("wgs84 problems: projected around the origin, headings from north", "[
   const FramedProblem fp = framed_problem_from_json(read_json("problem_geo.json"));
   REQUIRE(fp.frame.geographic());
   const Uav& alpha = fp.problem.uavs[0];
-  CHECK(alpha.pose.x == Approx(0.0).margin(1e-6));  // at the origin
+  CHECK(alpha.pose.x == Approx(0.0).margin(1e-6));       // at the origin
   CHECK(std::fabs(wrap_pi(alpha.pose.heading)) < 1e-9);  // 90° = east = +x
   const Uav& bravo = fp.problem.uavs[1];
-  CHECK(bravo.pose.y == Approx(8122).margin(20));  // 0.0731° of latitude north
+  CHECK(bravo.pose.y == Approx(8122).margin(20));                  // 0.0731° of latitude north
   CHECK(std::fabs(wrap_pi(bravo.pose.heading + kPi / 2)) < 0.01);  // south
   REQUIRE(bravo.home);
   // Without an origin, the first UAV's position is the origin.
@@ -151,9 +152,9 @@ TEST_CASE("GeoJSON: valid RFC 7946, destinations back within 1 mm, lines through
     const json& order = f.at("properties").at("order");
     for (const json& c : coords) {
       if (next == order.size()) break;
-      const auto d = std::find_if(s.input.at("destinations").begin(),
-                                  s.input.at("destinations").end(),
-                                  [&](const json& x) { return x.at("id") == order[next]; });
+      const auto d =
+          std::find_if(s.input.at("destinations").begin(), s.input.at("destinations").end(),
+                       [&](const json& x) { return x.at("id") == order[next]; });
       if (gap_mm({c[1].get<double>(), c[0].get<double>()}, input_position(*d)) < 1.0) ++next;
     }
     CHECK(next == order.size());
@@ -171,8 +172,7 @@ TEST_CASE("GeoJSON: valid RFC 7946, destinations back within 1 mm, lines through
   CHECK(lines == s.solution.routes.size());
 }
 
-TEST_CASE("GeoJSON: a route across the antimeridian is cut in two, as RFC 7946 asks",
-          "[formats]") {
+TEST_CASE("GeoJSON: a route across the antimeridian is cut in two, as RFC 7946 asks", "[formats]") {
   json fiji = {{"frame", "wgs84"},
                {"uavs", {{{"id", "u"}, {"lat", -17.0}, {"lon", 179.95}, {"turn_radius", 50}}}},
                {"destinations",
@@ -188,8 +188,7 @@ TEST_CASE("GeoJSON: a route across the antimeridian is cut in two, as RFC 7946 a
   CHECK(gap_mm(back[0].at, input_position(fiji["destinations"][0])) < 1.0);
 }
 
-TEST_CASE("GeoJSON: planar views need an origin; placed on the Earth they are valid",
-          "[formats]") {
+TEST_CASE("GeoJSON: planar views need an origin; placed on the Earth they are valid", "[formats]") {
   Problem p;
   p.uavs.push_back({"u", {0, 0, 0}, 30.0, 0.0, {}});
   p.destinations = {{"a", {400, 300}}, {"b", {-200, 500}}};
@@ -204,8 +203,7 @@ TEST_CASE("GeoJSON: planar views need an origin; placed on the Earth they are va
   CHECK(distance(f.to_plane(back[0].at), {400, 300}) < 1e-3);
 }
 
-TEST_CASE("GeoJSON import: points of any shape, ids, and hostile documents named",
-          "[formats]") {
+TEST_CASE("GeoJSON import: points of any shape, ids, and hostile documents named", "[formats]") {
   const json doc = json::parse(R"({"type":"FeatureCollection","features":[
     {"type":"Feature","id":7,"properties":null,"geometry":{"type":"Point","coordinates":[8.5,47.4]}},
     {"type":"Feature","properties":{"id":"tower"},"geometry":{"type":"MultiPoint","coordinates":[[8.6,47.3],[8.7,47.2,400]]}},
@@ -235,10 +233,10 @@ TEST_CASE("GeoJSON import: points of any shape, ids, and hostile documents named
   CHECK(field(R"({"type":"Circle"})") == "type");
   CHECK(field(R"([1,2])") == "GeoJSON");
   // The checker finds what the RFC forbids.
-  CHECK_FALSE(geojson_problems(json::parse(R"({"type":"LineString","coordinates":[[1,2]]})"))
-                  .empty());
-  CHECK_FALSE(geojson_problems(json::parse(
-                                   R"({"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,1]]]})"))
+  CHECK_FALSE(
+      geojson_problems(json::parse(R"({"type":"LineString","coordinates":[[1,2]]})")).empty());
+  CHECK_FALSE(geojson_problems(
+                  json::parse(R"({"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,1]]]})"))
                   .empty());
   CHECK_FALSE(geojson_problems(json::parse(R"({"type":"Point","coordinates":[10,95]})")).empty());
 }
