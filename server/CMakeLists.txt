@@ -27,6 +27,7 @@ add_library(uavroute_server STATIC
   service_optimiser.cpp
   plan_optimiser.cpp
   request_handler.cpp
+  mission_map.cpp
 )
 uavroute_layer(uavroute_server server)
 target_link_libraries(uavroute_server

@@ -7,6 +7,7 @@
 
 #include "core/checks.hpp"
 #include "core/error.hpp"
+#include "server/mission_map.hpp"
 #include "server/protocol/errors.hpp"
 #include "server/protocol/line.hpp"
 #include "server/protocol/read.hpp"
@@ -103,6 +104,8 @@ json Service::call(std::string_view method, const json& raw_params,
         [](Service& s, const json& p, const auto& c) { return s.change(p, c, "uavs.set_home"); });
     set(Method::server_stats,
         [](Service& s, const json& p, const auto& c) { return s.stats(p, c); });
+    set(Method::mission_map,
+        [](Service& s, const json& p, const auto&) { return mission_map(s, p); });
     set(Method::session_auth,
         [](Service& s, const json& p, const auto& c) { return s.auth(p, c); });
     return t;

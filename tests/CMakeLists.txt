@@ -52,6 +52,7 @@ add_executable(uavroute_tests
   server/metrics_test.cpp
   server/net_units_test.cpp
   server/formats_test.cpp
+  server/mission_map_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_server
   uavroute_net uavroute_oracles uavroute_source_root PkgConfig::GeographicLib

@@ -27,6 +27,7 @@ add_executable(uavroute
   watch_command.cpp
   replay_command.cpp
   map_commands.cpp
+  export_command.cpp
 )
 target_link_libraries(uavroute PRIVATE uavroute_cli_support uavroute_core uavroute_warnings)
 target_compile_definitions(uavroute PRIVATE UAVROUTE_VERSION="${PROJECT_VERSION}")

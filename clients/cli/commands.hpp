@@ -21,5 +21,6 @@ void add_query_commands(CLI::App& app, Context& ctx);    // routes, verify, stat
 void add_improve_command(CLI::App& app, Context& ctx);
 void add_watch_command(CLI::App& app, Context& ctx);
 void add_replay_command(CLI::App& app, Context& ctx);
+void add_export_command(CLI::App& app, Context& ctx);  // export (mission.map)
 
 }  // namespace uavroute::cli

@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   add_improve_command(app, ctx);
   add_watch_command(app, ctx);
   add_replay_command(app, ctx);
+  add_export_command(app, ctx);
   name_command_groups(app, "Commands against a running uavrouted (--server)");
   // Set last: subcommands inherit the footer of their parent when created.
   app.footer(kFooter);

@@ -63,6 +63,13 @@ int write_map(const protocol::MapView& view, const MapOutput& o) {
     return kOk;
   }
   const protocol::MapView v = on_earth(view, o);
+  if (!v.geographic) {
+    throw InputError(
+        "--origin",
+        "'" + view.mission +
+            "' is planar: GeoJSON and plans are in "
+            "latitude and longitude; give --origin LAT,LON, the point its (0, 0) stands for");
+  }
   if (o.format == "geojson") {
     emit(o.out, "--out", protocol::geojson_from_map(v).dump(1) + "\n");
     return kOk;

@@ -7,8 +7,8 @@
 // messages to broadcast; snapshot() is everything, for a page that just
 // connected. A view copies the mission's problem and routes under the
 // mission's lock and builds the geometry outside it, so a large mission
-// holds its changes back only for the copy. Views are bounded: at most
-// kMaxViewDestinations destinations are drawn (the rest are counted) and
+// holds its changes back only for the copy (server/mission_map.hpp). Views
+// are bounded: at most kMaxViewDestinations destinations are drawn (the rest are counted) and
 // every route's line has at most 20,000 interior points.
 #pragma once
 
@@ -18,23 +18,12 @@
 #include <string>
 #include <vector>
 
-#include "incremental/mission.hpp"
-#include "server/protocol/map_view.hpp"
-
 namespace uavroute::server {
 
 class Service;
 
-/// The view of a live mission, in the plane (its frame's conversion is the
-/// protocol's edge).
-protocol::MapView map_from_mission(const std::string& name, const Problem& problem,
-                                   const std::vector<MissionRoute>& routes, std::uint64_t version,
-                                   double cost, double lower_bound);
-
 class MapFeed {
  public:
-  static constexpr std::size_t kMaxViewDestinations = 50'000;
-
   /// `tiles`: a base-map URL template for geographic missions, or empty.
   MapFeed(Service& service, std::string tiles);
 

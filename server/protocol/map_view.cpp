@@ -1,5 +1,6 @@
 #include "server/protocol/map_view.hpp"
 
+#include <limits>
 #include <map>
 
 #include "core/error.hpp"
@@ -17,10 +18,11 @@ Coord read_coord(const json& j, const std::string& where) {
   return {j[0].get<double>(), j[1].get<double>()};
 }
 
-// A position object of the wire ({x, y} or {lat, lon}) as [east, north].
-Coord read_position(const json& j, const std::string& where, bool geographic) {
-  if (geographic) return {read_number(j, where, "lon"), read_number(j, where, "lat")};
-  return {read_number(j, where, "x"), read_number(j, where, "y")};
+const json& read_member(const json& j, const std::string& where, const char* key) {
+  if (!j.is_object()) bad_field(where, "expected an object");
+  const auto it = j.find(key);
+  if (it == j.end()) bad_field(field_path(where, key), "missing");
+  return *it;
 }
 
 std::vector<FlownLeg> flown_legs(const Problem& p, const Route& r) {
@@ -83,31 +85,49 @@ MapView map_from_solution(const Problem& problem, const Solution& solution, cons
   return v;
 }
 
-MapView map_from_json(const json& mission, const json& routes) {
+MapView map_from_json(const json& view) {
+  if (!view.is_object()) bad_field("view", "expected an object");
   MapView v;
-  const Frame frame = frame_from_json(mission, nullptr);
-  v.geographic = frame.geographic();
-  if (frame.geographic()) v.origin = frame.geo().origin();
-  v.mission = read_string(mission, "", "mission");
-  v.version = static_cast<std::uint64_t>(
-      read_integer(routes, "", "version", 0, std::numeric_limits<long long>::max()));
-  v.cost = read_number(routes, "", "cost");
-  v.lower_bound = read_number(routes, "", "lower_bound");
-  const json& uavs = read_array(mission, "", "uavs");
+  const std::string frame = read_string(view, "", "frame");
+  if (frame != "plane" && frame != "wgs84") bad_field("frame", "expected \"plane\" or \"wgs84\"");
+  v.geographic = frame == "wgs84";
+  if (view.contains("origin")) {
+    const json& o = read_object(view, "", "origin");
+    v.origin = LatLon{read_number(o, "origin", "lat"), read_number(o, "origin", "lon")};
+  }
+  v.mission = read_string(view, "", "mission");
+  if (view.contains("version") && !view.at("version").is_null()) {
+    v.version = static_cast<std::uint64_t>(
+        read_integer(view, "", "version", 0, std::numeric_limits<long long>::max()));
+  }
+  v.cost = read_number(view, "", "cost");
+  v.lower_bound = read_number(view, "", "lower_bound");
+  const json& uavs = read_array(view, "", "uavs", true);
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     const std::string w = index_path("uavs", i);
-    MapView::Uav u;
-    u.id = read_string(uavs[i], w, "id");
-    u.at = read_position(uavs[i], w, v.geographic);
-    u.heading = read_number(uavs[i], w, "heading", 0.0);
-    u.turn_radius = read_number(uavs[i], w, "turn_radius", 0.0);
-    u.home = uavs[i].contains("home")
-                 ? read_position(read_object(uavs[i], w, "home"), w + ".home", v.geographic)
-                 : u.at;
-    v.uavs.push_back(std::move(u));
+    v.uavs.push_back({read_string(uavs[i], w, "id"),
+                      read_coord(read_member(uavs[i], w, "at"), w + ".at"),
+                      read_number(uavs[i], w, "heading"), read_number(uavs[i], w, "turn_radius"),
+                      read_coord(read_member(uavs[i], w, "home"), w + ".home")});
   }
-  std::map<std::string, std::pair<std::string, std::size_t>> served;
-  const json& rs = read_array(routes, "", "routes");
+  const json& ds = read_array(view, "", "destinations", true);
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    const std::string w = index_path("destinations", i);
+    MapView::Destination d;
+    d.id = read_string(ds[i], w, "id");
+    d.at = read_coord(read_member(ds[i], w, "at"), w + ".at");
+    if (ds[i].contains("uav")) {
+      d.uav = read_string(ds[i], w, "uav");
+      d.order = static_cast<std::size_t>(read_integer(ds[i], w, "order", 1, 1'000'000'000));
+    }
+    v.destinations.push_back(std::move(d));
+  }
+  const json& un = read_array(view, "", "unassigned");
+  for (std::size_t i = 0; i < un.size(); ++i) {
+    const std::string w = index_path("unassigned", i);
+    v.unassigned.push_back({read_string(un[i], w, "id"), read_string(un[i], w, "reason")});
+  }
+  const json& rs = read_array(view, "", "routes", true);
   for (std::size_t i = 0; i < rs.size(); ++i) {
     const std::string w = index_path("routes", i);
     MapView::Route r;
@@ -115,30 +135,11 @@ MapView map_from_json(const json& mission, const json& routes) {
     r.sequence = read_strings(rs[i], w, "sequence", true);
     r.length = read_number(rs[i], w, "length");
     if (rs[i].contains("time")) r.time = read_number(rs[i], w, "time");
-    const json& line = read_array(rs[i], w, "polyline", true);
+    const json& line = read_array(rs[i], w, "line", true);
     for (std::size_t k = 0; k < line.size(); ++k)
-      r.line.push_back(read_coord(line[k], index_path(w + ".polyline", k)));
-    r.capped = read_bool(rs[i], w, "polyline_capped", false);
-    for (std::size_t k = 0; k < r.sequence.size(); ++k)
-      served[r.sequence[k]] = {r.uav, k + 1};
+      r.line.push_back(read_coord(line[k], index_path(w + ".line", k)));
+    r.capped = read_bool(rs[i], w, "capped", false);
     v.routes.push_back(std::move(r));
-  }
-  const json& ds = read_array(mission, "", "destinations");
-  for (std::size_t i = 0; i < ds.size(); ++i) {
-    const std::string w = index_path("destinations", i);
-    MapView::Destination d;
-    d.id = read_string(ds[i], w, "id");
-    d.at = read_position(ds[i], w, v.geographic);
-    if (const auto it = served.find(d.id); it != served.end()) {
-      d.uav = it->second.first;
-      d.order = it->second.second;
-    }
-    v.destinations.push_back(std::move(d));
-  }
-  const json& un = read_array(mission, "", "unassigned");
-  for (std::size_t i = 0; i < un.size(); ++i) {
-    const std::string w = index_path("unassigned", i);
-    v.unassigned.push_back({read_string(un[i], w, "id"), read_string(un[i], w, "reason")});
   }
   return v;
 }

@@ -5,9 +5,8 @@
 // unit (radians from +x, or degrees clockwise from north).
 //
 // Made from an offline problem and its solution (map_from_solution), or
-// from the wire's answers about a live mission (map_from_json: mission.get
-// and routes.get with geometry). A planar view can be placed on the Earth
-// around an origin (place_on_earth) for the formats that need WGS84.
+// from the wire's answer about a live mission (map_from_json: mission.map). A planar view can be
+// placed on the Earth around an origin (place_on_earth) for the formats that need WGS84.
 #pragma once
 
 #include <array>
@@ -75,10 +74,9 @@ SampleSpacing default_spacing(double turn_radius);
 MapView map_from_solution(const Problem& problem, const Solution& solution, const Frame& frame,
                           const std::string& name);
 
-/// A live mission's view from mission.get's and routes.get's answers (the
-/// latter with "geometry"). Error naming the member when they do not hold
-/// what the server sends.
-MapView map_from_json(const json& mission, const json& routes);
+/// A view as map_to_json writes it (mission.map's answer). ProtocolError
+/// naming the member when it does not hold what the server sends.
+MapView map_from_json(const json& view);
 
 /// A view as the live page receives it: {mission, version, cost,
 /// lower_bound, frame, origin?, uavs: [{id, at, heading, turn_radius,

@@ -25,6 +25,7 @@ constexpr std::array<MethodInfo, kMethodCount> kMethods = {{
     {"uavs.set_home", Method::uavs_set_home, MethodKind::change},
     {"server.stats", Method::server_stats, MethodKind::server},
     {"session.auth", Method::session_auth, MethodKind::session},
+    {"mission.map", Method::mission_map, MethodKind::query},
 }};
 
 }  // namespace

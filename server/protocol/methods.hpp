@@ -31,6 +31,7 @@ enum class Method : std::uint8_t {
   uavs_set_home,
   server_stats,
   session_auth,
+  mission_map,
 };
 
 enum class MethodKind : std::uint8_t {
@@ -46,7 +47,7 @@ struct MethodInfo {
   MethodKind kind;
 };
 
-inline constexpr std::size_t kMethodCount = 16;
+inline constexpr std::size_t kMethodCount = 17;
 std::span<const MethodInfo> methods();
 const MethodInfo* find_method(std::string_view name);
 std::string_view method_name(Method m);
