@@ -139,6 +139,65 @@ cases = {
     "max_uavs 1": variant(set_in(["max_uavs"], 1)),
     "uavs not an array": variant(set_in(["uavs"], {})),
 }
+# The same in WGS84 (docs/maps.md): lat/lon degrees, headings in degrees.
+GEO = {
+    "frame": "wgs84",
+    "origin": {"lat": 47.3769, "lon": 8.5417},
+    "uavs": [{"id": "u1", "lat": 47.38, "lon": 8.54, "heading": 90, "turn_radius": 50,
+              "home": {"lat": 47.381, "lon": 8.541}}],
+    "destinations": [{"id": "d1", "lat": 47.39, "lon": 8.55}, {"id": "d2", "lat": 47.37,
+                                                               "lon": 8.52}],
+}
+
+
+def geo_variant(change):
+    doc = copy.deepcopy(GEO)
+    change(doc)
+    return doc
+
+
+def near(lat, lon):
+    """Everything of GEO moved next to (lat, lon), within the 1,000 km the
+    schema cannot express, so that a limit of lat or lon is what is judged."""
+    def change(doc):
+        doc["origin"] = {"lat": lat, "lon": lon}
+        doc["uavs"][0].update(lat=lat, lon=lon)
+        doc["uavs"][0]["home"] = {"lat": lat, "lon": lon}
+        for d in doc["destinations"]:
+            d.update(lat=lat, lon=lon)
+    return change
+
+
+def both(*changes):
+    def change(doc):
+        for c in changes:
+            c(doc)
+    return change
+
+
+cases.update({
+    "wgs84 base": geo_variant(lambda d: None),
+    "wgs84 without an origin": geo_variant(set_in(["origin"], DELETE)),
+    "wgs84 heading 360": geo_variant(set_in(["uavs", 0, "heading"], 360)),
+    "wgs84 heading 361": geo_variant(set_in(["uavs", 0, "heading"], 361)),
+    "wgs84 home heading -360": geo_variant(set_in(["uavs", 0, "home", "heading"], -360)),
+    "wgs84 lat at 90": geo_variant(both(near(89.99, 0), set_in(["destinations", 0, "lat"], 90))),
+    "wgs84 lat over 90": geo_variant(both(near(89.99, 0),
+                                          set_in(["destinations", 0, "lat"], 90.0001))),
+    "wgs84 lon at 180": geo_variant(both(near(0, 179.99), set_in(["destinations", 0, "lon"], 180))),
+    "wgs84 lon under -180": geo_variant(both(near(0, -179.99),
+                                             set_in(["destinations", 0, "lon"], -180.0001))),
+    "wgs84 origin lat over 90": geo_variant(set_in(["origin", "lat"], 91)),
+    "wgs84 origin with a stray field": geo_variant(set_in(["origin", "alt"], 400)),
+    "wgs84 position in x/y": geo_variant(set_in(["destinations", 0, "x"], 10)),
+    "wgs84 lon missing": geo_variant(set_in(["destinations", 0, "lon"], DELETE)),
+    "wgs84 lat a string": geo_variant(set_in(["destinations", 0, "lat"], "47.39")),
+    "wgs84 home in x/y": geo_variant(set_in(["uavs", 0, "home"], {"x": 0, "y": 0})),
+    "plane position in lat/lon": variant(set_in(["destinations", 0, "lat"], 47.0)),
+    "plane with an origin": variant(set_in(["origin"], {"lat": 47.0, "lon": 8.0})),
+    "frame plane": variant(set_in(["frame"], "plane")),
+    "frame unknown": variant(set_in(["frame"], "utm")),
+})
 with tempfile.TemporaryDirectory() as tmp:
     for name, doc in cases.items():
         path = os.path.join(tmp, "problem.json")
