@@ -20,6 +20,16 @@ std::size_t index_of(const PlanRoute& r, VertexId z) {
 // directly; the optimiser moves the rest if that pays.
 constexpr std::size_t kTakeOverCandidates = 256;
 
+// The route as served already has these stops with these arrival headings.
+bool same_route(const PlanRoute& served, const std::vector<VertexId>& stops,
+                const std::vector<Angle>& headings) {
+  if (served.stops != stops || headings.size() != stops.size()) return false;
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    if (mod2pi(served.legs[i].arrival_heading) != mod2pi(headings[i])) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void Mission::plan_set(UavState& u, PlanRoute route) {
@@ -168,8 +178,15 @@ ChangeResult Mission::apply_plan(const PlanJob& job,
       fresh[v].stops.push_back(job.destinations[i]);
     }
     // Flown from the current poses: a pose report since the job was taken
-    // changes the first leg only.
-    flyer(uav_by_id_.at(job.uavs[v])).fly(fresh[v], headings[v]);
+    // changes the first leg only. A route the search left as it is served
+    // is already flown from the current pose: kept, not flown again (less
+    // time under the mission's lock).
+    const UavState& u = uav_by_id_.at(job.uavs[v]);
+    if (same_route(u.plan, fresh[v].stops, headings[v])) {
+      fresh[v] = u.plan;
+    } else {
+      flyer(u).fly(fresh[v], headings[v]);
+    }
     total += fresh[v].length;
   }
   if (std::find(seen.begin(), seen.end(), 0) != seen.end()) return none;

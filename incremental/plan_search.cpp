@@ -26,6 +26,7 @@ PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& option
   o.stop = options.stop;
   o.headings = options.headings;
   o.temperature = options.temperature;
+  o.warm = options.warm;
   const OptimiserResult r = optimise_plan(instance, start, o);
   PlanSearchResult out;
   out.cost = r.cost;

@@ -19,6 +19,10 @@ struct PlanSearchOptions {
   int headings = 16;                        // per destination, for the heading DP
   double temperature = 0.1;                 // warm starts: a cool annealing
   const std::atomic<bool>* stop = nullptr;  // raised by another thread: stop now
+  /// The plan has been searched before (the background optimiser's later
+  /// slices): skip the optimiser's first sweep over every destination and
+  /// go straight to ruin and recreate (OptimiserOptions::warm).
+  bool warm = false;
 };
 
 struct PlanSearchResult {

@@ -170,6 +170,12 @@ void add_plan_options(CLI::App& app, PlanOptions& o) {
       ->check(CLI::Range(1.0, 10000.0))
       ->capture_default_str()
       ->group(group);
+  app.add_option("--optimiser-nice", o.nice,
+                 "Scheduling niceness of the optimiser threads (0-19; request threads keep 0, "
+                 "so a change waiting for a core goes first)")
+      ->check(CLI::Range(0, 19))
+      ->capture_default_str()
+      ->group(group);
 }
 
 Options parse_options(int argc, char** argv) {

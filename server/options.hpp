@@ -48,6 +48,7 @@ struct PlanOptions {
   int threads = 1;
   double share = 0.5;      // of one core per thread
   double slice_ms = 25.0;  // search time of one round
+  int nice = 10;           // the threads' scheduling niceness (requests keep 0)
 };
 
 struct Options {

@@ -2,7 +2,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 
 #include "server/service.hpp"
 
@@ -31,6 +36,11 @@ void PlanOptimiser::stop() {
 
 void PlanOptimiser::run() {
   using Clock = std::chrono::steady_clock;
+  // On Linux a thread's niceness is its own: this thread only.
+  if (options_.nice > 0 &&
+      setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), options_.nice) != 0) {
+    spdlog::warn("optimiser: niceness {} not set: {}", options_.nice, std::strerror(errno));
+  }
   while (!stop_) {
     const auto t0 = Clock::now();
     bool worked = false;

@@ -12,7 +12,9 @@
 // slices found nothing is left alone until it changes.
 //
 // Its share of the CPU is an option: after a slice of t ms each thread rests
-// t · (1 − share) / share ms.
+// t · (1 − share) / share ms. The threads also run at a lower priority
+// (niceness) than the request threads: when the cores are busy, a change
+// waiting for one is scheduled before the optimiser.
 #pragma once
 
 #include <atomic>
@@ -27,6 +29,7 @@ struct PlanOptimiserOptions {
   int threads = 1;
   double share = 0.5;      // of one core per thread, in (0, 1]
   double slice_ms = 25.0;  // the search time of one round
+  int nice = 0;            // the threads' niceness, 0-19 (Linux: per thread)
 };
 
 class PlanOptimiser {

@@ -38,6 +38,7 @@ bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop) {
   for (std::size_t k = 0; k < all.size(); ++k) {
     const auto& [name, e] = all[(first + k) % all.size()];
     PlanJob job;
+    bool warm = false;
     {
       std::unique_lock<std::mutex> lock(e->lock, std::try_to_lock);
       if (!lock.owns_lock()) continue;  // busy with a change: the next one
@@ -51,6 +52,7 @@ bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop) {
         continue;
       }
       job = e->mission.plan_job();
+      warm = e->searched;
     }
     {
       std::lock_guard<std::mutex> g(cursor_lock_);
@@ -60,9 +62,14 @@ bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop) {
     o.seconds = slice_ms / 1000.0;
     o.seed = job.epoch * 7919 + static_cast<std::uint64_t>(e->quiet_slices) + 1;
     o.stop = stop;
+    // The first slice sweeps every destination; later ones, on a plan kept
+    // close to a local optimum by the slices before and by the local
+    // repairs, go straight to ruin and recreate.
+    o.warm = warm;
     const PlanSearchResult r = search_plan(job, o);
     std::lock_guard<std::mutex> lock(e->lock);
     if (e->state != State::live) return true;
+    e->searched = true;
     if (e->searched_epoch != job.epoch) {
       e->searched_epoch = job.epoch;
       e->quiet_slices = 0;
