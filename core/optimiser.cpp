@@ -177,6 +177,10 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
   out.iterations = straight.iterations_done();
   for (std::size_t v = 0; v < m; ++v) {
     const bool same = plan.stops(v) == start.routes[v];
+    if (same && v < start.settled.size() && start.settled[v] && !start_headings(start, v).empty()) {
+      out.routes.push_back(start_routes[v]);  // flown by the DP before, in this order
+      continue;
+    }
     out.routes.push_back(plan_route(inst, v, plan.stops(v), options.headings,
                                     same ? start_headings(start, v) : std::vector<Angle>{}));
     if (dense_for_dubins(inst, v, plan.stops(v))) {  // legs of a few radii: real lengths decide

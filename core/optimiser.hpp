@@ -60,9 +60,14 @@ struct OptimiserOptions {
 /// headings[v], when not empty, holds the arrival heading at each of them
 /// as flown now (so that the start's cost is what is served); otherwise a
 /// Dubins vehicle's start is flown with free arrival headings (algorithm S).
+/// settled[v], when given and true, says that headings[v] already are the
+/// flight plan_route (route_flight.hpp) chose for this order — the live
+/// plan's routes the optimiser flew before: a route the search leaves in
+/// that order is kept as flown now, without the heading DP again.
 struct StartPlan {
   std::vector<std::vector<std::uint32_t>> routes;
   std::vector<std::vector<Angle>> headings;
+  std::vector<char> settled;
 };
 
 struct OptimiserResult {

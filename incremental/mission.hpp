@@ -100,6 +100,7 @@ struct PlanJob {
   std::vector<Point> points;                       // destination index → point
   std::vector<std::vector<std::uint32_t>> routes;  // the served orders, by index
   std::vector<std::vector<Angle>> headings;        // their arrival headings
+  std::vector<char> settled;                       // PlanRoute::settled, per route
   Length cost = 0.0;                               // the served total when taken
 };
 

@@ -154,6 +154,7 @@ PlanJob Mission::plan_job() const {
     }
     j.routes.push_back(std::move(route));
     j.headings.push_back(std::move(headings));
+    j.settled.push_back(u.plan.settled ? 1 : 0);
   }
   return j;
 }
@@ -187,6 +188,7 @@ ChangeResult Mission::apply_plan(const PlanJob& job,
     } else {
       flyer(u).fly(fresh[v], headings[v]);
     }
+    fresh[v].settled = true;  // the optimiser's flight of this order
     total += fresh[v].length;
   }
   if (std::find(seen.begin(), seen.end(), 0) != seen.end()) return none;

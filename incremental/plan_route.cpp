@@ -86,6 +86,7 @@ void RouteFlyer::insert(PlanRoute& r, VertexId z, const Insertion& at) const {
   r.stops.insert(r.stops.begin() + static_cast<std::ptrdiff_t>(at.gap), z);
   r.legs[at.gap] = at.out;
   r.legs.insert(r.legs.begin() + static_cast<std::ptrdiff_t>(at.gap), at.in);
+  r.settled = false;
   total(r);
 }
 
@@ -100,6 +101,7 @@ void RouteFlyer::remove(PlanRoute& r, std::size_t index) const {
   r.stops.erase(r.stops.begin() + static_cast<std::ptrdiff_t>(index));
   r.legs.erase(r.legs.begin() + static_cast<std::ptrdiff_t>(index));
   r.legs[index] = leg_to(from, r, index);
+  r.settled = false;
   total(r);
 }
 

@@ -23,6 +23,9 @@ struct PlanRoute {
   std::vector<VertexId> stops;
   std::vector<Leg> legs;  // stops.size() + 1
   Length length = 0.0;
+  /// The arrival headings are the optimiser's flight of this order
+  /// (StartPlan::settled); an insertion or a removal unsettles them.
+  bool settled = false;
 };
 
 /// A place to insert a destination and what it costs.

@@ -19,6 +19,7 @@ PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& option
   StartPlan start;
   start.routes = job.routes;
   start.headings = job.headings;
+  start.settled = job.settled;
   OptimiserOptions o;
   o.seed = options.seed;
   o.iterations = options.iterations;

@@ -211,6 +211,42 @@ TEST_CASE("optimiser: warm calls on a searched plan stay valid and never worse",
   }
 }
 
+TEST_CASE("optimiser: settled routes left in their order keep their flight", "[optimiser]") {
+  // Dubins vehicles with arbitrary (poor) arrival headings and no search:
+  // unsettled, the heading DP flies the orders shorter; settled, each route
+  // is kept exactly as flown now.
+  std::mt19937_64 rng(97);
+  Case c = random_case(rng, 40, 3, 60.0, true);
+  const SearchInstance inst(c.vehicles, c.dests);
+  c.start.headings.resize(3);
+  for (std::size_t v = 0; v < 3; ++v)
+    c.start.headings[v].assign(c.start.routes[v].size(), 0.25);
+  OptimiserOptions none;  // no sweep, no ruin and recreate: every order stays
+  none.warm = true;
+  none.iterations = 0;
+  none.time_limit = 0.0;
+  const OptimiserResult unsettled = optimise_plan(inst, c.start, none);
+  c.start.settled.assign(3, 1);
+  const OptimiserResult settled = optimise_plan(inst, c.start, none);
+  for (std::size_t v = 0; v < 3; ++v) {
+    const std::vector<std::size_t> order(c.start.routes[v].begin(), c.start.routes[v].end());
+    REQUIRE(unsettled.routes[v].sequence == order);
+  }
+  REQUIRE(unsettled.cost < unsettled.start_cost);
+  REQUIRE(settled.cost == unsettled.start_cost);
+  for (std::size_t v = 0; v < 3; ++v) {
+    const Route as_flown = fly_route(inst, v, c.start.routes[v], c.start.headings[v]);
+    REQUIRE(settled.routes[v].length == as_flown.length);
+    REQUIRE(arrival_headings(settled.routes[v]) == arrival_headings(as_flown));
+  }
+  // One route unsettled: only that one is flown again.
+  c.start.settled[1] = 0;
+  const OptimiserResult mixed = optimise_plan(inst, c.start, none);
+  REQUIRE(mixed.routes[0].length == settled.routes[0].length);
+  REQUIRE(mixed.routes[1].length == unsettled.routes[1].length);
+  REQUIRE(mixed.routes[2].length == settled.routes[2].length);
+}
+
 TEST_CASE("optimiser: bad starts and options are named, nothing searched", "[optimiser][errors]") {
   std::mt19937_64 rng(97);
   Case c = random_case(rng, 10, 2, 0.0, false);
