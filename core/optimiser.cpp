@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <limits>
 
 #include "core/dubins_moves.hpp"
 #include "core/error.hpp"
@@ -56,6 +57,42 @@ void check_start(const SearchInstance& inst, const StartPlan& start) {
 const std::vector<Angle>& start_headings(const StartPlan& start, std::size_t v) {
   static const std::vector<Angle> none;
   return v < start.headings.size() ? start.headings[v] : none;
+}
+
+// Each destination's arrival heading in the start plan (NaN where the start
+// gives none).
+std::vector<Angle> headings_by_destination(const SearchInstance& inst, const StartPlan& start) {
+  std::vector<Angle> out(inst.destinations(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t v = 0; v < start.headings.size(); ++v) {
+    for (std::size_t i = 0; i < start.headings[v].size(); ++i)
+      out[start.routes[v][i]] = start.headings[v][i];
+  }
+  return out;
+}
+
+// Extra heading candidates for a route whose order the search changed: each
+// stop's heading in the start plan (so that what the headings were before
+// stays on offer to the DP wherever the neighbourhood did not change), or,
+// for a stop with none, the bearing from it to the next stop (or the end).
+// Empty when the start gives no headings at all.
+std::vector<Angle> candidate_headings(const SearchInstance& inst, std::size_t v,
+                                      const std::vector<Node>& stops,
+                                      const std::vector<Angle>& previous) {
+  if (std::all_of(previous.begin(), previous.end(), [](Angle a) { return std::isnan(a); })) {
+    return {};
+  }
+  std::vector<Angle> out;
+  out.reserve(stops.size());
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    if (!std::isnan(previous[stops[i]])) {
+      out.push_back(previous[stops[i]]);
+      continue;
+    }
+    const Point p = inst.point(stops[i]);
+    const Point q = i + 1 < stops.size() ? inst.point(stops[i + 1]) : inst.vehicle(v).end;
+    out.push_back(mod2pi(std::atan2(q.y - p.y, q.x - p.x)));
+  }
+  return out;
 }
 
 // Iterated local search on vehicle v's order (every other route empty).
@@ -175,14 +212,16 @@ OptimiserResult optimise_plan(const SearchInstance& inst, const StartPlan& start
     anneal_fleet(plan, straight, rng, anneal);
   }
   out.iterations = straight.iterations_done();
+  const std::vector<Angle> previous = headings_by_destination(inst, start);
   for (std::size_t v = 0; v < m; ++v) {
     const bool same = plan.stops(v) == start.routes[v];
     if (same && v < start.settled.size() && start.settled[v] && !start_headings(start, v).empty()) {
       out.routes.push_back(start_routes[v]);  // flown by the DP before, in this order
       continue;
     }
-    out.routes.push_back(plan_route(inst, v, plan.stops(v), options.headings,
-                                    same ? start_headings(start, v) : std::vector<Angle>{}));
+    out.routes.push_back(plan_route(
+        inst, v, plan.stops(v), options.headings,
+        same ? start_headings(start, v) : candidate_headings(inst, v, plan.stops(v), previous)));
     if (dense_for_dubins(inst, v, plan.stops(v))) {  // legs of a few radii: real lengths decide
       const std::vector<std::uint32_t> order(out.routes[v].sequence.begin(),
                                              out.routes[v].sequence.end());

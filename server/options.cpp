@@ -176,6 +176,12 @@ void add_plan_options(CLI::App& app, PlanOptions& o) {
       ->check(CLI::Range(0, 19))
       ->capture_default_str()
       ->group(group);
+  app.add_option("--optimiser-headings", o.headings,
+                 "Evenly spaced arrival headings per stop that the optimiser's heading DP tries "
+                 "(besides each stop's current heading)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str()
+      ->group(group);
 }
 
 Options parse_options(int argc, char** argv) {

@@ -49,6 +49,7 @@ struct PlanOptions {
   double share = 0.5;      // of one core per thread
   double slice_ms = 25.0;  // search time of one round
   int nice = 10;           // the threads' scheduling niceness (requests keep 0)
+  int headings = 16;       // the heading DP's evenly spaced candidates per stop
 };
 
 struct Options {

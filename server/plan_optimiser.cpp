@@ -45,7 +45,7 @@ void PlanOptimiser::run() {
     const auto t0 = Clock::now();
     bool worked = false;
     try {
-      worked = service_.optimise_next(options_.slice_ms, &stop_);
+      worked = service_.optimise_next(options_.slice_ms, &stop_, options_.headings);
     } catch (const std::exception& e) {
       spdlog::error("optimiser: {}", e.what());
     }

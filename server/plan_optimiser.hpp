@@ -30,6 +30,7 @@ struct PlanOptimiserOptions {
   double share = 0.5;      // of one core per thread, in (0, 1]
   double slice_ms = 25.0;  // the search time of one round
   int nice = 0;            // the threads' niceness, 0-19 (Linux: per thread)
+  int headings = 16;       // the heading DP's evenly spaced candidates per stop
 };
 
 class PlanOptimiser {

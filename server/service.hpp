@@ -91,7 +91,7 @@ class Service {
   /// slices found nothing waits for its next change; a one-UAV mission then
   /// gets the tighter Held–Karp bound. Returns whether a mission was worked
   /// on. `stop` (may be null) ends the search at once.
-  bool optimise_next(double slice_ms, const std::atomic<bool>* stop = nullptr);
+  bool optimise_next(double slice_ms, const std::atomic<bool>* stop = nullptr, int headings = 16);
 
   /// With a store shared by several servers: drop the missions the store
   /// reports taken over by another server, telling their subscribers where

@@ -19,7 +19,7 @@ bool Service::needs_search(const Entry& e) const {
   return e.searched_epoch != e.mission.plan_epoch() || e.quiet_slices < kQuietSlices;
 }
 
-bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop) {
+bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop, int headings) {
   // The next mission after the last one, in name order, that may improve.
   std::vector<std::pair<std::string, EntryPtr>> all;
   {
@@ -62,6 +62,7 @@ bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop) {
     o.seconds = slice_ms / 1000.0;
     o.seed = job.epoch * 7919 + static_cast<std::uint64_t>(e->quiet_slices) + 1;
     o.stop = stop;
+    o.headings = headings;
     // The first slice sweeps every destination; later ones, on a plan kept
     // close to a local optimum by the slices before and by the local
     // repairs, go straight to ruin and recreate.

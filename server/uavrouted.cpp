@@ -96,8 +96,8 @@ int run(const Options& opt) {
     }
   } join_restorer{restorer};
   // The served plans keep improving beside the request path.
-  PlanOptimiser optimiser(service,
-                          {opt.plan.threads, opt.plan.share, opt.plan.slice_ms, opt.plan.nice});
+  PlanOptimiser optimiser(service, {opt.plan.threads, opt.plan.share, opt.plan.slice_ms,
+                                    opt.plan.nice, opt.plan.headings});
   optimiser.start();
   net.on_stop([&optimiser] { optimiser.stop(); });
   if (!net.serve(service)) {
