@@ -11,6 +11,7 @@ add_library(uavroute_incremental STATIC
   forest_remove.cpp
   mission.cpp
   mission_plan.cpp
+  mission_range.cpp
   mission_snapshot.cpp
   mission_verify.cpp
   mva_route.cpp

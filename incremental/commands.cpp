@@ -36,6 +36,8 @@ void check_uav(const Uav& u, const std::string& f, NewIds& ids) {
   check_pose(u.pose, f);
   if (u.home) check_pose(*u.home, f + ".home");
   check_turn_radius(u.turn_radius, f + ".turn_radius");
+  check_speed(u.speed, f + ".speed");
+  if (u.max_length) check_range(*u.max_length, f + ".max_length");
   if (u.fixed_cost != 0.0) {
     throw Error(Errc::invalid_argument, f + ".fixed_cost", "a live mission has no fixed costs");
   }
@@ -45,6 +47,7 @@ void check_destinations(const std::vector<Destination>& ds, const char* list, Ne
   for (std::size_t i = 0; i < ds.size(); ++i) {
     ids.take(ds[i].id, at(list, i) + ".id");
     check_point(ds[i].at, at(list, i));
+    check_priority(ds[i].priority, at(list, i) + ".priority");
   }
 }
 
@@ -107,18 +110,21 @@ struct Validator {
   void operator()(const UpdateUav& c) const {
     check_known_uav(m, c.id, "uav.id");
     check_pose(c.pose, "uav");
+    if (c.max_length) check_range(*c.max_length, "uav.max_length");
     check_known_destinations(m, c.visited, "visited");
   }
   void operator()(const SetHome& c) const {
     check_known_uav(m, c.id, "id");
     check_pose(c.home, "home");
   }
+  void operator()(const SetObjective&) const {}  // any ObjectiveKind is valid
 };
 
 struct Applier {
   Mission& m;
   ChangeResult operator()(const CreateMission& c) const {
     ChangeResult last{m.version(), {}};
+    m.start_with_objective(c.objective);  // before the plan is built: no version of its own
     for (const Uav& u : c.uavs)
       last = m.apply_add_uav(u);
     if (!c.destinations.empty()) last = m.apply_add_destinations(c.destinations);
@@ -133,9 +139,12 @@ struct Applier {
   ChangeResult operator()(const AddUav& c) const { return m.apply_add_uav(c.uav); }
   ChangeResult operator()(const RemoveUav& c) const { return m.apply_remove_uav(c.id); }
   ChangeResult operator()(const UpdateUav& c) const {
-    return m.apply_update_uav(c.id, c.pose, c.visited);
+    return m.apply_update_uav(c.id, c.pose, c.visited, c.max_length);
   }
   ChangeResult operator()(const SetHome& c) const { return m.apply_set_home(c.id, c.home); }
+  ChangeResult operator()(const SetObjective& c) const {
+    return m.apply_set_objective(c.objective);
+  }
 };
 
 struct Namer {
@@ -146,6 +155,7 @@ struct Namer {
   std::string_view operator()(const RemoveUav&) const { return "uavs.remove"; }
   std::string_view operator()(const UpdateUav&) const { return "uavs.update"; }
   std::string_view operator()(const SetHome&) const { return "uavs.set_home"; }
+  std::string_view operator()(const SetObjective&) const { return "mission.set_objective"; }
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 // and the UAVs whose routes changed.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -20,10 +21,12 @@ namespace uavroute {
 class Mission;
 struct ChangeResult;
 
-/// mission.create: the mission's first UAVs and destinations.
+/// mission.create: the mission's first UAVs and destinations, and what its
+/// plan minimises.
 struct CreateMission {
   std::vector<Uav> uavs;
   std::vector<Destination> destinations;
+  ObjectiveKind objective = ObjectiveKind::total;
 };
 /// destinations.add
 struct AddDestinations {
@@ -41,11 +44,14 @@ struct AddUav {
 struct RemoveUav {
   std::string id;
 };
-/// uavs.update: a UAV's new pose and the destinations it reports visited.
+/// uavs.update: a UAV's new pose, the destinations it reports visited, and
+/// (when it reports one) its remaining range from that pose back home. A
+/// report without a range keeps the last one.
 struct UpdateUav {
   std::string id;
   Pose pose;
   std::vector<std::string> visited;
+  std::optional<double> max_length = std::nullopt;
 };
 /// uavs.set_home
 struct SetHome {
@@ -53,8 +59,13 @@ struct SetHome {
   Pose home;
 };
 
+/// mission.set_objective: what the plan minimises from now on.
+struct SetObjective {
+  ObjectiveKind objective = ObjectiveKind::total;
+};
+
 using Command = std::variant<CreateMission, AddDestinations, RemoveDestinations, AddUav, RemoveUav,
-                             UpdateUav, SetHome>;
+                             UpdateUav, SetHome, SetObjective>;
 
 /// The wire method of a command ("destinations.add", ...).
 std::string_view command_method(const Command& command);

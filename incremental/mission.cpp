@@ -27,11 +27,15 @@ ChangeResult Mission::remove_uav(const std::string& id) {
   return apply(RemoveUav{id});
 }
 ChangeResult Mission::update_uav(const std::string& id, const Pose& pose,
-                                 const std::vector<std::string>& visited) {
-  return apply(UpdateUav{id, pose, visited});
+                                 const std::vector<std::string>& visited,
+                                 std::optional<double> max_length) {
+  return apply(UpdateUav{id, pose, visited, max_length});
 }
 ChangeResult Mission::set_home(const std::string& id, const Pose& home) {
   return apply(SetHome{id, home});
+}
+ChangeResult Mission::set_objective(ObjectiveKind objective) {
+  return apply(SetObjective{objective});
 }
 
 void Mission::name_vertex(VertexId v, const std::string& id) {
@@ -61,6 +65,10 @@ void Mission::refresh_mva(std::vector<VertexId> owners) {
 }
 
 ChangeResult Mission::commit(std::vector<std::string> changed, bool state) {
+  // Every change ends the same way: ranges kept, unassigned destinations
+  // tried again where room may have appeared, and never worse than MVA.
+  plan_keep_ranges(changed);
+  plan_reassign(changed);
   plan_within_mva(changed);
   compact_if_sparse();
   std::sort(changed.begin(), changed.end());
@@ -116,6 +124,7 @@ ChangeResult Mission::apply_add_uav(const Uav& uav) {
   uav_of_slot_.push_back(uav.id);
   UavState state{uav, v, uav.pose.point(), slot, {}, {}};
   if (!state.uav.home) state.uav.home = uav.pose;  // home is the pose at creation
+  track_range(Uav{}, uav);
   UavState& u = uav_by_id_.emplace(uav.id, std::move(state)).first->second;
   uav_order_.push_back(uav.id);
   std::vector<VertexId> owners{v};
@@ -132,6 +141,7 @@ ChangeResult Mission::apply_remove_uav(const std::string& id) {
   UavState& u = uav_by_id_.at(id);
   const std::vector<VertexId> orphans = u.plan.stops;
   const std::uint32_t slot = u.slot;
+  track_range(u.uav, Uav{});
   forest_.remove(u.vertex);
   std::vector<VertexId> owners;
   collect_touched(owners);
@@ -149,13 +159,20 @@ ChangeResult Mission::apply_remove_uav(const std::string& id) {
 }
 
 ChangeResult Mission::apply_update_uav(const std::string& id, const Pose& pose,
-                                       const std::vector<std::string>& visited) {
+                                       const std::vector<std::string>& visited,
+                                       std::optional<double> max_length) {
   std::vector<VertexId> owners;
   std::vector<std::string> changed{id};
   for (const std::string& d : visited)
     remove_destination(dest_by_id_.at(d).vertex, owners, changed);
   UavState& u = uav_by_id_.at(id);
   u.uav.pose = pose;
+  if (max_length) {  // the range reported from this pose (commit() repairs the plan)
+    Uav after = u.uav;
+    after.max_length = max_length;
+    track_range(u.uav, after);
+    u.uav.max_length = max_length;
+  }
   if (distance(pose.point(), u.anchor) >= options_.coalesce_distance) {
     // Moved far: the forest re-hangs it (insert first, so a last UAV never
     // leaves its destinations without a tree).
@@ -183,6 +200,34 @@ ChangeResult Mission::apply_set_home(const std::string& id, const Pose& home) {
   return commit({id});
 }
 
+ChangeResult Mission::apply_set_objective(ObjectiveKind objective) {
+  objective_ = objective;
+  ++epoch_;  // the optimiser's running jobs were for the other objective
+  std::vector<std::string> changed;
+  // A plan made for the other objective starts again by insertion when
+  // that is better under the new one (it seldom is not: switching back to
+  // total brings MVA's routes in through commit()).
+  std::map<std::string, PlanRoute> before;
+  for (const auto& [id, u] : uav_by_id_)
+    before.emplace(id, u.plan);
+  const std::set<VertexId> before_unassigned = unassigned_;
+  const double left_before = unassigned_priority();
+  const double value_before = plan_objective().value();
+  plan_rebuild();
+  const double left = unassigned_priority();
+  if (left > left_before || (left == left_before && plan_objective().value() >= value_before)) {
+    for (auto& [id, r] : before)
+      plan_set(uav_by_id_.at(id), std::move(r));
+    unassigned_ = before_unassigned;
+  } else {
+    for (const auto& [id, r] : before) {
+      const PlanRoute& now = uav_by_id_.at(id).plan;
+      if (now.stops != r.stops || now.length != r.length) changed.push_back(id);
+    }
+  }
+  return commit(std::move(changed));
+}
+
 std::vector<MissionRoute> Mission::routes(const std::vector<std::string>& uavs) const {
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     if (!uav_by_id_.count(uavs[i])) {
@@ -204,6 +249,8 @@ std::vector<MissionRoute> Mission::routes(const std::vector<std::string>& uavs) 
                         l.length, l.arrival_heading});
     }
     r.length = u.plan.length;
+    r.time = u.plan.length / u.uav.speed;
+    r.range_short = range_short(u);
     out.push_back(std::move(r));
   }
   return out;
@@ -216,6 +263,17 @@ Length Mission::cost() const {
   return total;
 }
 
+double Mission::makespan() const {
+  double most = 0.0;
+  for (const auto& [id, u] : uav_by_id_)
+    most = std::max(most, u.plan.length / u.uav.speed);
+  return most;
+}
+
+double Mission::objective_cost() const {
+  return objective_ == ObjectiveKind::total ? cost() : makespan();
+}
+
 Length Mission::mva_cost() const {
   Length total = 0.0;
   for (const auto& [id, u] : uav_by_id_)
@@ -223,7 +281,7 @@ Length Mission::mva_cost() const {
   return total;
 }
 
-Length Mission::lower_bound() const {
+Length Mission::total_bound() const {
   // Every route from the latest pose is at least the route from the anchor
   // minus the distance between them (triangle inequality), and the forest
   // over anchors bounds those.
@@ -263,6 +321,7 @@ Problem Mission::problem() const {
   std::sort(ds.begin(), ds.end());
   for (const auto& [v, d] : ds)
     p.destinations.push_back(*d);
+  p.objective = objective_;
   return p;
 }
 

@@ -11,8 +11,14 @@
 //   the plan least among the places next to its neighbours, a removed one is
 //   spliced out, a pose or home change re-flies one leg — and it is improved
 //   by the optimiser (improve(), or a background worker through plan_job()
-//   and apply_plan()). It is never longer in total than MVA's routes: a
-//   repair that would leave it longer serves MVA's routes instead.
+//   and apply_plan()). It minimises the mission's objective (total length
+//   or makespan) and keeps every UAV's range (max_length, from its pose
+//   back home): a route over its range loses stops, which go elsewhere or
+//   are listed unassigned (reason `range`); unassigned destinations are
+//   tried again after every change. It is never worse than MVA's routes
+//   whenever those keep every range (less priority left out first, then
+//   the objective): a repair that would leave it worse serves MVA's routes
+//   instead (docs/incremental.md, "Objectives and ranges").
 //
 // Every change is validated completely before anything moves (commands.hpp)
 // and returns the new version and the UAVs whose served routes changed.
@@ -23,6 +29,8 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,6 +38,7 @@
 #include "incremental/commands.hpp"
 #include "incremental/forest.hpp"
 #include "incremental/mva_route.hpp"
+#include "incremental/plan_objective.hpp"
 #include "incremental/plan_route.hpp"
 
 namespace uavroute {
@@ -46,6 +55,15 @@ struct MissionRoute {
   std::vector<std::string> sequence;
   std::vector<MissionLeg> legs;
   Length length = 0.0;
+  double time = 0.0;         // length / the UAV's speed, in seconds
+  bool range_short = false;  // its range is shorter than the way home: no stops, straight home
+};
+
+/// A live destination in no served route, and why.
+struct MissionUnassigned {
+  std::string id;
+  std::string reason = "range";  // no UAV can take it within its max_length
+  std::uint32_t priority = 1;
 };
 
 /// What determines a mission's certificate, as plain values (what a store
@@ -61,6 +79,7 @@ struct MissionSnapshot {
     VertexId vertex;
   };
   std::uint64_t version = 0;
+  ObjectiveKind objective = ObjectiveKind::total;
   std::vector<UavEntry> uavs;                  // in insertion order
   std::vector<DestinationEntry> destinations;  // by vertex
 };
@@ -76,14 +95,18 @@ struct VerifyReport {
   bool weight_match = false;
   bool allocation_match = false;
   bool mva_cache_match = false;    // every cached MVA route equals a freshly flown one
-  bool served_within_mva = false;  // served cost ≤ MVA cost on the same state
-  bool destinations_once = false;  // every live destination in exactly one served route
+  // served no worse than MVA's routes on the same state (less priority left
+  // out, then the objective) whenever MVA's routes keep every range
+  bool served_within_mva = false;
+  bool within_ranges = false;      // every served route within its UAV's range, as flown
+  bool destinations_once = false;  // every live destination in exactly one served route or
+                                   // unassigned, never both
   bool plan_flown_match = false;   // every served leg equals a fresh flight of it
-  bool bound_within_cost = false;  // the reported lower bound ≤ the served cost
+  bool bound_within_cost = false;  // the reported lower bound ≤ the served objective
   Length incremental_weight = 0.0;
   Length rebuilt_weight = 0.0;
-  Length served_cost = 0.0;
-  Length mva_cost = 0.0;
+  Length served_cost = 0.0;  // total length
+  Length mva_cost = 0.0;     // total length
   double incremental_ms = 0.0;  // reading the incremental state's cost and weight
   double rebuild_ms = 0.0;      // the from-scratch forest and routes
   bool replaced = false;        // the rebuilt state replaced the incremental one
@@ -96,9 +119,12 @@ struct PlanJob {
   std::uint64_t epoch = 0;                         // the mission's plan epoch when taken
   std::vector<std::string> uavs;                   // vehicle v is uavs[v]
   std::vector<VertexId> destinations;              // destination index → vertex
-  std::vector<Uav> vehicles;                       // poses, homes, radii
+  std::vector<Uav> vehicles;                       // poses, homes, radii, speeds, ranges
   std::vector<Point> points;                       // destination index → point
-  std::vector<std::vector<std::uint32_t>> routes;  // the served orders, by index
+  std::vector<std::uint32_t> priorities;           // destination index → priority
+  ObjectiveKind objective = ObjectiveKind::total;
+  // the served orders, by index (unassigned destinations are in none)
+  std::vector<std::vector<std::uint32_t>> routes;
   std::vector<std::vector<Angle>> headings;        // their arrival headings
   Length cost = 0.0;                               // the served total when taken
 };
@@ -122,10 +148,13 @@ class Mission {
   ChangeResult remove_destinations(const std::vector<std::string>& ids);
   ChangeResult add_uav(const Uav& uav);
   ChangeResult remove_uav(const std::string& id);
-  /// A UAV's new pose and the destinations it reports visited (they leave).
+  /// A UAV's new pose, the destinations it reports visited (they leave),
+  /// and its remaining range from that pose back home when reported.
   ChangeResult update_uav(const std::string& id, const Pose& pose,
-                          const std::vector<std::string>& visited = {});
+                          const std::vector<std::string>& visited = {},
+                          std::optional<double> max_length = std::nullopt);
   ChangeResult set_home(const std::string& id, const Pose& home);
+  ChangeResult set_objective(ObjectiveKind objective);
 
   // The engine's side of each command, for commands already validated
   // (validate() in commands.hpp): they do not check their input again.
@@ -134,8 +163,13 @@ class Mission {
   ChangeResult apply_add_uav(const Uav& uav);
   ChangeResult apply_remove_uav(const std::string& id);
   ChangeResult apply_update_uav(const std::string& id, const Pose& pose,
-                                const std::vector<std::string>& visited);
+                                const std::vector<std::string>& visited,
+                                std::optional<double> max_length = std::nullopt);
   ChangeResult apply_set_home(const std::string& id, const Pose& home);
+  ChangeResult apply_set_objective(ObjectiveKind objective);
+  /// The objective of a mission being created, before its first UAV (no
+  /// version of its own).
+  void start_with_objective(ObjectiveKind objective) { objective_ = objective; }
 
   std::uint64_t version() const { return version_; }
   /// The version of the last change of the state (improvements of the plan
@@ -149,12 +183,23 @@ class Mission {
   /// Served routes of the given UAVs (all when empty), in UAV insertion
   /// order. Unknown ids are an Error naming the field `uavs[i]`.
   std::vector<MissionRoute> routes(const std::vector<std::string>& uavs = {}) const;
-  /// The served total.
+  ObjectiveKind objective() const { return objective_; }
+  /// The served total length.
   Length cost() const;
+  /// The served routes' largest time (length / speed), in seconds.
+  double makespan() const;
+  /// The objective's value of the served plan: cost() for total,
+  /// makespan() for makespan.
+  double objective_cost() const;
   /// MVA's total on the same state (the guarantee).
   Length mva_cost() const;
-  /// A certified lower bound on the optimal total length for this state.
+  /// A certified lower bound on the objective's optimum for this state
+  /// (metres for total, seconds for makespan; docs/incremental.md).
   Length lower_bound() const;
+  /// Live destinations in no served route, by priority (highest first),
+  /// then id.
+  std::vector<MissionUnassigned> unassigned() const;
+  std::size_t unassigned_count() const { return unassigned_.size(); }
   /// The forest's vertex slots (live or not): stays within twice what is
   /// live, plus a constant, however long the mission runs.
   std::size_t vertex_slots() const { return forest_.slot_count(); }
@@ -223,13 +268,41 @@ class Mission {
   UavState& uav_in_slot(std::uint32_t slot);
   RouteFlyer flyer(const UavState& u) const { return RouteFlyer(forest_, u.uav); }
 
-  // The plan's repairs (mission_plan.cpp).
-  void plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip = kNoSlot);
+  // The plan's repairs (mission_plan.cpp). plan_insert puts z where the
+  // objective grows least within the ranges, or lists it unassigned (false).
+  bool plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip = kNoSlot);
   void plan_remove(VertexId z, std::vector<std::string>& changed);
   void plan_take_over(UavState& fresh, std::vector<std::string>& changed);
   void plan_set(UavState& u, PlanRoute route);
-  // Serves MVA's routes when the plan has become longer in total.
+  // Serves MVA's routes when the plan has become worse than them and they
+  // keep every range.
   void plan_within_mva(std::vector<std::string>& changed);
+  bool mva_within_ranges() const;
+  double mva_value() const;  // MVA's routes under the objective (PlanObjective)
+
+  // Ranges and the objective (mission_range.cpp).
+  bool ranged() const { return ranged_count_ > 0; }
+  bool fits(const UavState& u, Length length) const {
+    return !u.uav.max_length || length <= *u.uav.max_length;
+  }
+  bool range_short(const UavState& u) const;
+  PlanObjective plan_objective() const;
+  // The gaps of every route where z could go within the range (a straight
+  // lower bound on the insertion filters them before any Dubins flight).
+  void range_gaps(VertexId z, std::uint32_t skip,
+                  std::vector<std::pair<std::uint32_t, std::size_t>>& gaps) const;
+  // Routes over their range lose stops (lowest priority first, then the one
+  // whose removal saves most), which go elsewhere or are unassigned.
+  void plan_keep_ranges(std::vector<std::string>& changed);
+  // Unassigned destinations, highest priority first, where they now fit.
+  void plan_reassign(std::vector<std::string>& changed);
+  // The plan from scratch by insertion (a restore of a constrained mission).
+  void plan_rebuild();
+  void track_range(const Uav& before, const Uav& after);
+  double unassigned_priority() const;
+  // The forest's bound on the total length (with the Held–Karp bound of a
+  // one-UAV mission when it is current).
+  Length total_bound() const;
 
   // One UAV's routes against the rebuilt forest (mission_verify.cpp): its
   // MVA route flown afresh, its served route flown again, its stops counted.
@@ -246,6 +319,9 @@ class Mission {
   std::map<std::string, DestState> dest_by_id_;
   std::vector<std::string> id_of_vertex_;  // vertex → destination or UAV id
   std::vector<std::uint32_t> plan_owner_;  // destination vertex → slot of its served route
+  std::set<VertexId> unassigned_;          // live destinations in no served route
+  ObjectiveKind objective_ = ObjectiveKind::total;
+  std::size_t ranged_count_ = 0;  // UAVs with a max_length
   std::uint64_t version_ = 0;
   std::uint64_t epoch_ = 0;
   std::uint64_t state_version_ = 0;  // the version of the last change of the state

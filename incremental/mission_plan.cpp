@@ -31,10 +31,13 @@ void Mission::plan_set(UavState& u, PlanRoute route) {
     plan_owner_[v] = u.slot;
 }
 
-void Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip) {
+bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip) {
   // Candidate places: next to z's neighbours in the plane (two Delaunay
   // rings), at the start of nearby UAVs' routes, and at both ends of the
   // route of the UAV whose tree holds z — never a scan of every position.
+  // Under makespan every route's ends too (an idle UAV far away may be the
+  // one to take it), and when none of them keeps its range, every gap of
+  // every route that a straight bound does not rule out.
   std::vector<std::pair<std::uint32_t, std::size_t>> gaps;
   auto route_ends = [&](const UavState& u) {
     if (u.slot == skip) return;
@@ -53,23 +56,46 @@ void Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::ui
     gaps.emplace_back(s, i + 1);
   }
   route_ends(uav_by_id_.at(id_of_vertex_[forest_.owner(z)]));
-  std::sort(gaps.begin(), gaps.end());
-  gaps.erase(std::unique(gaps.begin(), gaps.end()), gaps.end());
+  if (objective_ != ObjectiveKind::total) {
+    for (const std::string& id : uav_order_)
+      route_ends(uav_by_id_.at(id));
+  }
+  const PlanObjective objective = plan_objective();
   std::uint32_t best_slot = kNoSlot;
   Insertion best;
-  best.delta = std::numeric_limits<Length>::infinity();
-  for (const auto& [slot, gap] : gaps) {
-    const UavState& u = uav_in_slot(slot);
-    const Insertion at = flyer(u).insertion(u.plan, gap, z);
-    if (at.delta < best.delta) best = at, best_slot = slot;  // ties: the first in (slot, gap)
+  double best_score = std::numeric_limits<double>::infinity();
+  const auto search = [&] {
+    std::sort(gaps.begin(), gaps.end());
+    gaps.erase(std::unique(gaps.begin(), gaps.end()), gaps.end());
+    for (const auto& [slot, gap] : gaps) {
+      const UavState& u = uav_in_slot(slot);
+      if (ranged() && range_short(u)) continue;
+      const Insertion at = flyer(u).insertion(u.plan, gap, z);
+      if (!fits(u, u.plan.length + at.delta)) continue;
+      const double score = objective.delta(slot, u.plan.length + at.delta);
+      if (score < best_score) best = at, best_slot = slot, best_score = score;  // ties: the first
+    }
+  };
+  search();
+  if (best_slot == kNoSlot && ranged()) {
+    gaps.clear();
+    range_gaps(z, skip, gaps);
+    search();
   }
+  plan_owner_[z] = best_slot;
+  if (best_slot == kNoSlot) {
+    unassigned_.insert(z);  // fits nowhere within the ranges
+    return false;
+  }
+  unassigned_.erase(z);
   UavState& u = uav_in_slot(best_slot);
   flyer(u).insert(u.plan, z, best);
-  plan_owner_[z] = best_slot;
   changed.push_back(u.uav.id);
+  return true;
 }
 
 void Mission::plan_remove(VertexId z, std::vector<std::string>& changed) {
+  unassigned_.erase(z);
   const std::uint32_t s = plan_owner_[z];
   if (s == kNoSlot) return;
   UavState& u = uav_in_slot(s);
@@ -87,6 +113,7 @@ void Mission::plan_take_over(UavState& fresh, std::vector<std::string>& changed)
   std::sort(cand.begin(), cand.end());
   if (cand.size() > kTakeOverCandidates) cand.resize(kTakeOverCandidates);
   const RouteFlyer mine = flyer(fresh);
+  if (range_short(fresh)) return;
   for (const auto& [dist, d] : cand) {
     const std::uint32_t s = plan_owner_[d];
     if (s == kNoSlot || s == fresh.slot) continue;
@@ -99,7 +126,11 @@ void Mission::plan_take_over(UavState& fresh, std::vector<std::string>& changed)
       const Insertion at = mine.insertion(fresh.plan, g, d);
       if (at.delta < best.delta) best = at;
     }
-    if (!(best.delta < gain - 1e-9 * std::max(1.0, gain))) continue;
+    if (!fits(fresh, fresh.plan.length + best.delta)) continue;
+    // Judged by the objective over both routes (for total: the saving).
+    const double change = plan_objective().delta(fresh.slot, fresh.plan.length + best.delta, s,
+                                                 other.plan.length - gain);
+    if (!(change < -1e-9 * std::max(1.0, gain))) continue;
     flyer(other).remove(other.plan, i);
     mine.insert(fresh.plan, d, best);
     plan_owner_[d] = fresh.slot;
@@ -107,18 +138,37 @@ void Mission::plan_take_over(UavState& fresh, std::vector<std::string>& changed)
   }
 }
 
+bool Mission::mva_within_ranges() const {
+  if (!ranged()) return true;
+  return std::all_of(uav_by_id_.begin(), uav_by_id_.end(),
+                     [&](const auto& e) { return fits(e.second, e.second.mva.length); });
+}
+
+double Mission::mva_value() const {
+  std::vector<Length> lengths(uav_of_slot_.size(), 0.0);
+  std::vector<double> speeds(uav_of_slot_.size(), 1.0);
+  for (const auto& [id, u] : uav_by_id_) {
+    lengths[u.slot] = u.mva.length;
+    speeds[u.slot] = u.uav.speed;
+  }
+  return PlanObjective(objective_, std::move(lengths), speeds).value();
+}
+
 void Mission::plan_within_mva(std::vector<std::string>& changed) {
-  const Length served = cost();
-  const Length mva = mva_cost();
-  if (served <= mva + 1e-9 * std::max(1.0, mva)) return;
-  // The guarantee: never longer than MVA's routes on the same state. Serve
-  // them, and let the optimiser improve from there.
+  // MVA's routes serve every destination; when they keep every range they
+  // are a plan too, and the served one is never worse (MVA ignores ranges:
+  // with a range they break, there is nothing to fall back to).
+  if (!mva_within_ranges()) return;
+  const double mva = mva_value();
+  if (unassigned_.empty() && plan_objective().value() <= mva + 1e-9 * std::max(1.0, mva)) return;
+  // The guarantee: serve them, and let the optimiser improve from there.
   for (const std::string& id : uav_order_) {
     UavState& u = uav_by_id_.at(id);
     PlanRoute r{u.mva.sequence, u.mva.legs, u.mva.length};
     if (r.stops != u.plan.stops || r.length != u.plan.length) changed.push_back(id);
     plan_set(u, std::move(r));
   }
+  unassigned_.clear();
   ++epoch_;
 }
 
@@ -127,10 +177,12 @@ PlanJob Mission::plan_job() const {
   j.epoch = epoch_;
   j.cost = cost();
   std::vector<std::uint32_t> index(forest_.slot_count(), static_cast<std::uint32_t>(-1));
+  j.objective = objective_;
   for (const auto& [id, d] : dest_by_id_) {
     index[d.vertex] = static_cast<std::uint32_t>(j.destinations.size());
     j.destinations.push_back(d.vertex);
     j.points.push_back(d.dest.at);
+    j.priorities.push_back(d.dest.priority);
   }
   for (const std::string& id : uav_order_) {
     const UavState& u = uav_by_id_.at(id);
@@ -156,10 +208,12 @@ ChangeResult Mission::apply_plan(const PlanJob& job,
       headings.size() != routes.size()) {
     return none;  // made for another state
   }
-  // Every destination exactly once, or the plan is refused.
+  // Every destination at most once, every route within its range as flown,
+  // or the plan is refused.
   std::vector<char> seen(job.destinations.size(), 0);
   std::vector<PlanRoute> fresh(routes.size());
-  Length total = 0.0;
+  std::vector<Length> lengths(uav_of_slot_.size(), 0.0);
+  std::vector<double> speeds(uav_of_slot_.size(), 1.0);
   for (std::size_t v = 0; v < routes.size(); ++v) {
     if (headings[v].size() != routes[v].size()) return none;
     for (std::uint32_t i : routes[v]) {
@@ -169,12 +223,28 @@ ChangeResult Mission::apply_plan(const PlanJob& job,
     }
     // Flown from the current poses: a pose report since the job was taken
     // changes the first leg only.
-    flyer(uav_by_id_.at(job.uavs[v])).fly(fresh[v], headings[v]);
-    total += fresh[v].length;
+    const UavState& u = uav_by_id_.at(job.uavs[v]);
+    flyer(u).fly(fresh[v], headings[v]);
+    if (!fits(u, fresh[v].length) && !fresh[v].stops.empty()) return none;
+    lengths[u.slot] = fresh[v].length;
+    speeds[u.slot] = u.uav.speed;
   }
-  if (std::find(seen.begin(), seen.end(), 0) != seen.end()) return none;
-  const Length served = cost();
-  if (!(total < served - 1e-9 * std::max(1.0, served))) return none;
+  // Less priority left out first, then the objective.
+  double left = 0.0;
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    left += seen[i] ? 0.0 : static_cast<double>(dest_by_id_.at(id_of_vertex_[job.destinations[i]]).dest.priority);
+  const double left_now = unassigned_priority();
+  const double value = PlanObjective(objective_, std::move(lengths), speeds).value();
+  const double served = plan_objective().value();
+  if (left > left_now) return none;
+  if (left == left_now && !(value < served - 1e-9 * std::max(1.0, served))) return none;
+  unassigned_.clear();
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (!seen[i]) {
+      unassigned_.insert(job.destinations[i]);
+      plan_owner_[job.destinations[i]] = kNoSlot;
+    }
+  }
   std::vector<std::string> changed;
   for (std::size_t v = 0; v < routes.size(); ++v) {
     UavState& u = uav_by_id_.at(job.uavs[v]);

@@ -31,6 +31,7 @@ class Renumbering {
 MissionSnapshot Mission::snapshot() const {
   MissionSnapshot s;
   s.version = version_;
+  s.objective = objective_;
   for (const std::string& id : uav_order_) {
     const UavState& u = uav_by_id_.at(id);
     s.uavs.push_back({u.uav, u.vertex, u.anchor});
@@ -55,6 +56,7 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
   for (const auto& d : s.destinations)
     specs.push_back({fresh(d.vertex), d.destination.at, false});
   Mission m(options);
+  m.objective_ = s.objective;
   m.forest_ = IncrementalForest::build(specs);
   for (const auto& d : s.destinations) {
     const VertexId v = fresh(d.vertex);
@@ -68,6 +70,7 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
     m.uav_of_slot_.push_back(e.uav.id);
     UavState state{e.uav, v, e.anchor, slot, {}, {}};
     if (!state.uav.home) state.uav.home = e.uav.pose;
+    m.track_range(Uav{}, e.uav);
     m.uav_by_id_.emplace(e.uav.id, std::move(state));
     m.uav_order_.push_back(e.uav.id);
   }
@@ -75,6 +78,14 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
     UavState& u = m.uav_by_id_.at(id);
     refresh_mva_route(u.mva, m.forest_, u.vertex, u.uav);
     m.plan_set(u, PlanRoute{u.mva.sequence, u.mva.legs, u.mva.length});
+  }
+  // MVA's routes know neither ranges nor makespan: a constrained mission's
+  // plan starts again by insertion (MVA's routes come back when they keep
+  // every range and are better).
+  if (m.objective_ != ObjectiveKind::total || m.ranged()) {
+    m.plan_rebuild();
+    std::vector<std::string> changed;
+    m.plan_within_mva(changed);
   }
   m.version_ = s.version;
   m.state_version_ = s.version;
@@ -127,6 +138,10 @@ void Mission::compact_if_sparse() {
     remap(u.mva.sequence, u.mva.legs);
     remap(u.plan.stops, u.plan.legs);
   }
+  std::set<VertexId> unassigned;
+  for (VertexId v : unassigned_)
+    unassigned.insert(fresh(v));
+  unassigned_ = std::move(unassigned);
   id_of_vertex_ = std::move(names);
   plan_owner_ = std::move(owners);
 }

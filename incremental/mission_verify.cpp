@@ -55,6 +55,12 @@ void Mission::verify_uav(const UavState& u, const std::vector<Edge>& rebuilt, Ve
     r.plan_flown_match = false;
     r.detail += "served route of " + id + " differs from a fresh flight of it; ";
   }
+  // Within its range as flown; a UAV whose way home is beyond it flies home
+  // with no stops.
+  if (!fits(u, again.length) && !(again.stops.empty() && range_short(u))) {
+    r.within_ranges = false;
+    r.detail += "served route of " + id + " is longer than its max_length; ";
+  }
   for (VertexId v : u.plan.stops) {
     if (v < n) ++served[v];
     if (v >= plan_owner_.size() || plan_owner_[v] != u.slot) r.plan_flown_match = false;
@@ -83,29 +89,42 @@ VerifyReport Mission::verify() {
   r.allocation_match = true;
   r.mva_cache_match = true;
   r.plan_flown_match = true;
+  r.within_ranges = true;
   std::vector<int> served(n, 0);
   for (const std::string& id : uav_order_) {
     verify_uav(uav_by_id_.at(id), rebuilt, r, served);
   }
   r.rebuild_ms = ms_since(t0);
-  r.served_within_mva = r.served_cost <= r.mva_cost + 1e-9 * std::max(1.0, r.mva_cost);
+  // MVA's routes are the guarantee where they keep every range: then the
+  // plan leaves nothing out and is no worse under the objective.
+  const double mva = mva_value();
+  r.served_within_mva = !mva_within_ranges() ||
+                        (unassigned_.empty() && plan_objective().value() <= mva + 1e-9 * std::max(1.0, mva));
   r.destinations_once = true;
   std::size_t total_served = 0;
   for (int c : served)
     total_served += static_cast<std::size_t>(c);
-  for (const auto& [id, d] : dest_by_id_)
-    r.destinations_once = r.destinations_once && served[d.vertex] == 1;
-  r.destinations_once = r.destinations_once && total_served == dest_by_id_.size();
-  r.bound_within_cost = lower_bound() <= r.served_cost + 1e-9 * std::max(1.0, r.served_cost);
+  std::size_t out = 0;
+  for (const auto& [id, d] : dest_by_id_) {
+    const bool left = unassigned_.count(d.vertex) != 0;
+    out += left ? 1 : 0;
+    r.destinations_once = r.destinations_once && served[d.vertex] == (left ? 0 : 1);
+  }
+  r.destinations_once = r.destinations_once && out == unassigned_.size() &&
+                        total_served + out == dest_by_id_.size();
+  const double objective = objective_cost();
+  r.bound_within_cost = lower_bound() <= objective + 1e-9 * std::max(1.0, objective);
   r.ok = r.edges_match && r.weight_match && r.allocation_match && r.mva_cache_match &&
-         r.plan_flown_match && r.served_within_mva && r.destinations_once && r.bound_within_cost;
+         r.plan_flown_match && r.within_ranges && r.served_within_mva && r.destinations_once &&
+         r.bound_within_cost;
   if (!r.ok) {
     r.detail += std::string(r.edges_match ? "" : "edges differ; ") +
                 (r.weight_match ? "" : "weights differ; ") +
                 (r.allocation_match ? "" : "allocation differs; ") +
                 (r.mva_cache_match ? "" : "cached MVA routes differ; ") +
                 (r.plan_flown_match ? "" : "served legs differ from their flight; ") +
-                (r.served_within_mva ? "" : "served cost above MVA; ") +
+                (r.within_ranges ? "" : "a route breaks its range; ") +
+                (r.served_within_mva ? "" : "served plan worse than MVA's; ") +
                 (r.destinations_once ? "" : "a destination is not in exactly one route; ") +
                 (r.bound_within_cost ? "" : "lower bound above the served cost; ");
     rebuild_from_scratch();

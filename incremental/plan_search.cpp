@@ -13,9 +13,12 @@ PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& option
     v.start = u.pose;
     v.end = u.home_pose().point();
     v.turn_radius = u.turn_radius;
+    v.speed = u.speed;
+    if (u.max_length) v.max_length = *u.max_length;
     vehicles.push_back(v);
   }
-  const SearchInstance instance(std::move(vehicles), job.points);
+  const SearchInstance instance(std::move(vehicles), job.points,
+                                Objective(job.objective, job.priorities));
   StartPlan start;
   start.routes = job.routes;
   start.headings = job.headings;

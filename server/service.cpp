@@ -102,6 +102,9 @@ json Service::call(std::string_view method, const json& raw_params,
         [](Service& s, const json& p, const auto& c) { return s.change(p, c, "uavs.update"); });
     set(Method::uavs_set_home,
         [](Service& s, const json& p, const auto& c) { return s.change(p, c, "uavs.set_home"); });
+    set(Method::mission_set_objective, [](Service& s, const json& p, const auto& c) {
+      return s.change(p, c, "mission.set_objective");
+    });
     set(Method::server_stats,
         [](Service& s, const json& p, const auto& c) { return s.stats(p, c); });
     set(Method::mission_map,
@@ -137,7 +140,8 @@ json Service::list(const json& p, const std::shared_ptr<Subscriber>&) {
                    {"version", e->mission.version()},
                    {"uavs", e->mission.uav_count()},
                    {"destinations", e->mission.destination_count()},
-                   {"cost", e->mission.cost()},
+                   {"objective", objective_name(e->mission.objective())},
+                   {"cost", e->mission.objective_cost()},
                    {"lower_bound", e->mission.lower_bound()}});
     } else {
       item["state"] = e->state == State::restoring ? "restoring" : "unavailable";

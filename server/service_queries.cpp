@@ -79,13 +79,10 @@ json Service::routes(const json& p, const std::shared_ptr<Subscriber>&) {
       break;
     }
   }
-  const double lb = m.lower_bound();
-  json result = {{"mission", name},
-                 {"version", m.version()},
-                 {"cost", m.cost()},
-                 {"lower_bound", lb},
-                 {"gap", lb > 0 ? json(m.cost() / lb - 1.0) : json(nullptr)},
-                 {"routes", std::move(out)}};
+  json result = plan_summary_to_json(m);
+  result["mission"] = name;
+  result["version"] = m.version();
+  result["routes"] = std::move(out);
   if (!next.is_null()) result["next"] = std::move(next);
   return result;
 }
@@ -150,11 +147,10 @@ void Service::notify(Entry& e, const std::string& name, const ChangeResult& chan
   std::size_t legs = 0;
   for (const MissionRoute& r : routes)
     legs += r.legs.size();
-  json params = {{"mission", name},
-                 {"version", change.version},
-                 {"cost", e.mission.cost()},
-                 {"lower_bound", e.mission.lower_bound()},
-                 {"removed", removed}};
+  json params = plan_summary_to_json(e.mission);
+  params["mission"] = name;
+  params["version"] = change.version;
+  params["removed"] = removed;
   if (legs <= kMaxLegsPerAnswer) {
     params["routes"] = routes_to_json(routes);
   } else {
@@ -163,7 +159,7 @@ void Service::notify(Entry& e, const std::string& name, const ChangeResult& chan
     json summary = json::array();
     for (const MissionRoute& r : routes) {
       summary.push_back(
-          {{"uav", r.uav}, {"length", r.length}, {"stops", r.sequence.size()}, {"end", "home"}});
+          {{"uav", r.uav}, {"length", r.length}, {"time", r.time}, {"stops", r.sequence.size()}, {"end", "home"}});
     }
     params["routes"] = std::move(summary);
     params["routes_omitted"] = true;

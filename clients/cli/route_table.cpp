@@ -74,9 +74,20 @@ void print_route_rows(const json& routes) {
   }
 }
 
+void print_unassigned(const json& result) {
+  if (!result.contains("unassigned") || result.at("unassigned").empty()) return;
+  std::string left;
+  for (const auto& u : result.at("unassigned")) {
+    left += (left.empty() ? "" : ", ") + u.at("id").get<std::string>() + " (" +
+            u.at("reason").get<std::string>() + ")";
+  }
+  std::printf("unassigned: %s\n", left.c_str());
+}
+
 void print_routes_table(const std::string& title, const json& result) {
   std::printf("%s  %s\n", title.c_str(), cost_summary(result).c_str());
   print_route_rows(result.at("routes"));
+  print_unassigned(result);
 }
 
 void print_verify(const json& v) {

@@ -16,7 +16,11 @@ std::string cost_summary(const nlohmann::json& result);
 /// any route ends elsewhere than home, and the first destinations.
 void print_route_rows(const nlohmann::json& routes);
 
-/// `title` and the cost summary on one line, then the rows.
+/// "unassigned: d7 (range), ..." when the result lists any.
+void print_unassigned(const nlohmann::json& result);
+
+/// `title` and the cost summary on one line, then the rows, then what is
+/// unassigned.
 void print_routes_table(const std::string& title, const nlohmann::json& result);
 
 /// One line: "verify: ok (incremental W ..., rebuilt W ...; ...)".

@@ -144,14 +144,6 @@ void print_table(const Problem& problem, const nlohmann::json& out) {
     if (!flying.count(u.id)) idle += (idle.empty() ? "" : ", ") + u.id;
   }
   if (!idle.empty()) std::printf("idle: %s\n", idle.c_str());
-  if (out.contains("unassigned") && !out.at("unassigned").empty()) {
-    std::string left;
-    for (const auto& u : out.at("unassigned")) {
-      left += (left.empty() ? "" : ", ") + u.at("id").get<std::string>() + " (" +
-              u.at("reason").get<std::string>() + ")";
-    }
-    std::printf("unassigned: %s\n", left.c_str());
-  }
   if (out.contains("tsplib_length")) {
     std::printf("TSPLIB length: %lld\n", out.at("tsplib_length").get<long long>());
   }

@@ -23,6 +23,7 @@ constexpr std::array<MethodInfo, kMethodCount> kMethods = {{
     {"uavs.remove", Method::uavs_remove, MethodKind::change},
     {"uavs.update", Method::uavs_update, MethodKind::change},
     {"uavs.set_home", Method::uavs_set_home, MethodKind::change},
+    {"mission.set_objective", Method::mission_set_objective, MethodKind::change},
     {"server.stats", Method::server_stats, MethodKind::server},
     {"session.auth", Method::session_auth, MethodKind::session},
     {"mission.map", Method::mission_map, MethodKind::query},

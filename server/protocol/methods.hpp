@@ -29,6 +29,7 @@ enum class Method : std::uint8_t {
   uavs_remove,
   uavs_update,
   uavs_set_home,
+  mission_set_objective,
   server_stats,
   session_auth,
   mission_map,

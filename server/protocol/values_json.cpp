@@ -20,17 +20,25 @@ std::vector<Destination> destinations_from_json(const json& params, const char* 
   std::vector<Destination> out;
   out.reserve(a.size());
   for (std::size_t i = 0; i < a.size(); ++i)
-    out.push_back(destination_from_json(a[i], index_path(key, i)));
+    out.push_back(problem_destination_from_json(a[i], index_path(key, i)));
   return out;
 }
 
+ObjectiveKind objective_from_json(const json& p) {
+  const std::string name = read_string(p, "", "objective");
+  const auto kind = objective_from_name(name);
+  if (!kind) bad_field("objective", "expected \"total\" or \"makespan\"");
+  return *kind;
+}
+
 Command create_from_json(const json& p) {
-  require_object(p, "", {"mission", "uavs", "destinations"});
+  require_object(p, "", {"mission", "uavs", "destinations", "objective"});
   CreateMission c;
   const json& uavs = read_array(p, "", "uavs");
   for (std::size_t i = 0; i < uavs.size(); ++i)
-    c.uavs.push_back(uav_from_json(uavs[i], index_path("uavs", i)));
+    c.uavs.push_back(problem_uav_from_json(uavs[i], index_path("uavs", i)));
   c.destinations = destinations_from_json(p, "destinations", false);
+  if (p.contains("objective")) c.objective = objective_from_json(p);
   return c;
 }
 
@@ -154,12 +162,7 @@ FramedProblem framed_problem_from_json(const json& j) {
   for (std::size_t i = 0; i < dests.size(); ++i)
     p.destinations.push_back(
         problem_destination_from_json(dests[i], index_path("destinations", i), frame));
-  if (j.contains("objective")) {
-    const std::string name = read_string(j, "", "objective");
-    const auto kind = objective_from_name(name);
-    if (!kind) bad_field("objective", "expected \"total\" or \"makespan\"");
-    p.objective = *kind;
-  }
+  if (j.contains("objective")) p.objective = objective_from_json(j);
   const json& terminals = read_array(j, "", "terminals");
   for (std::size_t i = 0; i < terminals.size(); ++i) {
     const Destination d = destination_from_json(terminals[i], index_path("terminals", i), frame);
@@ -249,7 +252,7 @@ Command command_from_json(std::string_view method, const json& p) {
   if (method == "uavs.add") {
     require_object(p, "", {"mission", "uav"});
     read_object(p, "", "uav");
-    return AddUav{uav_from_json(p.at("uav"), "uav")};
+    return AddUav{problem_uav_from_json(p.at("uav"), "uav")};
   }
   if (method == "uavs.remove") {
     require_object(p, "", {"mission", "id"});
@@ -258,9 +261,16 @@ Command command_from_json(std::string_view method, const json& p) {
   if (method == "uavs.update") {
     require_object(p, "", {"mission", "uav", "visited"});
     const json& u = read_object(p, "", "uav");
-    require_object(u, "uav", {"id", "x", "y", "heading"});
-    return UpdateUav{read_string(u, "uav", "id"), read_pose(u, "uav", true),
-                     read_strings(p, "", "visited", false)};
+    require_object(u, "uav", {"id", "x", "y", "heading", "max_length"});
+    UpdateUav c{read_string(u, "uav", "id"), read_pose(u, "uav", true),
+                read_strings(p, "", "visited", false)};
+    if (u.contains("max_length")) c.max_length = read_number(u, "uav", "max_length");
+    return c;
+  }
+  if (method == "mission.set_objective") {
+    require_object(p, "", {"mission", "objective"});
+    if (!p.contains("objective")) bad_field("objective", "required");
+    return SetObjective{objective_from_json(p)};
   }
   if (method == "uavs.set_home") {
     require_object(p, "", {"mission", "id", "home"});
@@ -280,7 +290,9 @@ struct ToJson {
       uavs.push_back(uav_to_json(u));
     for (const Destination& d : c.destinations)
       dests.push_back(destination_to_json(d));
-    return {{"uavs", uavs}, {"destinations", dests}};
+    json out = {{"uavs", uavs}, {"destinations", dests}};
+    if (c.objective != ObjectiveKind::total) out["objective"] = objective_name(c.objective);
+    return out;
   }
   json operator()(const AddDestinations& c) const {
     json dests = json::array();
@@ -294,9 +306,13 @@ struct ToJson {
   json operator()(const UpdateUav& c) const {
     json u = pose_to_json(c.pose);
     u["id"] = c.id;
+    if (c.max_length) u["max_length"] = *c.max_length;
     return {{"uav", u}, {"visited", c.visited}};
   }
   json operator()(const SetHome& c) const { return {{"id", c.id}, {"home", pose_to_json(c.home)}}; }
+  json operator()(const SetObjective& c) const {
+    return {{"objective", objective_name(c.objective)}};
+  }
 };
 
 }  // namespace
@@ -313,11 +329,28 @@ json route_to_json(const MissionRoute& r) {
                     {"length", l.length},
                     {"arrival_heading", l.arrival_heading}});
   }
-  return {{"uav", r.uav},
-          {"sequence", r.sequence},
-          {"end", "home"},
-          {"length", r.length},
-          {"legs", legs}};
+  json out = {{"uav", r.uav},   {"sequence", r.sequence}, {"end", "home"},
+              {"length", r.length}, {"time", r.time},         {"legs", legs}};
+  if (r.range_short) out["range_short"] = true;
+  return out;
+}
+
+json unassigned_to_json(const std::vector<MissionUnassigned>& unassigned) {
+  json out = json::array();
+  for (const MissionUnassigned& u : unassigned)
+    out.push_back({{"id", u.id}, {"reason", u.reason}, {"priority", u.priority}});
+  return out;
+}
+
+json plan_summary_to_json(const Mission& m) {
+  const double cost = m.objective_cost(), lb = m.lower_bound();
+  return {{"objective", objective_name(m.objective())},
+          {"cost", cost},
+          {"total_length", m.cost()},
+          {"makespan", m.makespan()},
+          {"lower_bound", lb},
+          {"gap", lb > 0 ? json(cost / lb - 1.0) : json(nullptr)},
+          {"unassigned", unassigned_to_json(m.unassigned())}};
 }
 
 json routes_to_json(const std::vector<MissionRoute>& routes) {
@@ -334,6 +367,7 @@ json verify_to_json(const VerifyReport& r) {
           {"allocation_match", r.allocation_match},
           {"mva_cache_match", r.mva_cache_match},
           {"served_within_mva", r.served_within_mva},
+          {"within_ranges", r.within_ranges},
           {"destinations_once", r.destinations_once},
           {"bound_within_cost", r.bound_within_cost},
           {"incremental_weight", r.incremental_weight},

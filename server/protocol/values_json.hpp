@@ -25,9 +25,10 @@ Uav uav_from_json(const json& j, const std::string& where, const Frame& frame = 
 json uav_to_json(const Uav& u, const Frame& frame = {});
 Destination destination_from_json(const json& j, const std::string& where, const Frame& frame = {});
 json destination_to_json(const Destination& d, const Frame& frame = {});
-/// The same in a `solve` problem, which also carries the fleet's fields:
-/// a UAV's speed and max_length, a destination's priority (missions do not
-/// take them yet: unknown fields there).
+/// The same with the fleet's fields: a UAV's speed and max_length, a
+/// destination's priority (a `solve` problem's and a mission's UAVs and
+/// destinations; uav_from_json and destination_from_json read the shapes
+/// without them, e.g. terminals).
 Uav problem_uav_from_json(const json& j, const std::string& where, const Frame& frame = {});
 Destination problem_destination_from_json(const json& j, const std::string& where,
                                           const Frame& frame = {});
@@ -56,6 +57,10 @@ json command_to_json(const Command& command);
 
 json route_to_json(const MissionRoute& route);
 json routes_to_json(const std::vector<MissionRoute>& routes);
+json unassigned_to_json(const std::vector<MissionUnassigned>& unassigned);
+/// A mission's plan in figures: objective, cost (the objective's value),
+/// total_length, makespan, lower_bound, gap, unassigned.
+json plan_summary_to_json(const Mission& mission);
 json verify_to_json(const VerifyReport& report);
 json change_to_json(const ChangeResult& change);
 

@@ -16,6 +16,7 @@ enum Tag : std::uint8_t {
   kRemoveUav = 5,
   kUpdateUav = 6,
   kSetHome = 7,
+  kSetObjective = 8,
   kSnapshot = 100,
 };
 
@@ -44,7 +45,14 @@ class Writer {
     f64(u.turn_radius);
     u8(u.home ? 1 : 0);
     if (u.home) pose(*u.home);
+    f64(u.speed);  // format 2
+    range(u.max_length);
   }
+  void range(const std::optional<double>& r) {
+    u8(r ? 1 : 0);
+    if (r) f64(*r);
+  }
+  void objective(ObjectiveKind k) { u8(k == ObjectiveKind::makespan ? 1 : 0); }
   void strings(const std::vector<std::string>& v) {
     u32(static_cast<std::uint32_t>(v.size()));
     for (const auto& s : v)
@@ -53,13 +61,17 @@ class Writer {
   void destinations(const std::vector<Destination>& v) {
     u32(static_cast<std::uint32_t>(v.size()));
     for (const auto& d : v)
-      str(d.id), point(d.at);
+      str(d.id), point(d.at), u32(d.priority);
   }
 };
 
 class Reader {
  public:
   explicit Reader(const Bytes& b) : b_(b) {}
+  /// Format 1 bodies (before the fleet's fields) have no speeds, ranges,
+  /// priorities or objectives: they read as the defaults.
+  void set_format(std::uint8_t f) { format_ = f; }
+  bool fleet() const { return format_ >= 2; }
   std::uint8_t u8() {
     need(1);
     return b_[at_++];
@@ -102,7 +114,22 @@ class Reader {
     const std::uint8_t has_home = u8();
     if (has_home > 1) fail("bad home flag");
     if (has_home) u.home = pose();
+    if (fleet()) {
+      u.speed = f64();
+      u.max_length = range();
+    }
     return u;
+  }
+  std::optional<double> range() {
+    const std::uint8_t has = u8();
+    if (has > 1) fail("bad range flag");
+    if (!has) return std::nullopt;
+    return f64();
+  }
+  ObjectiveKind objective() {
+    const std::uint8_t k = u8();
+    if (k > 1) fail("bad objective");
+    return k == 1 ? ObjectiveKind::makespan : ObjectiveKind::total;
   }
   std::vector<std::string> strings() {
     std::vector<std::string> v(count(4));
@@ -112,8 +139,10 @@ class Reader {
   }
   std::vector<Destination> destinations() {
     std::vector<Destination> v(count(20));
-    for (auto& d : v)
+    for (auto& d : v) {
       d.id = str(), d.at = point();
+      if (fleet()) d.priority = u32();
+    }
     return v;
   }
   void end() const {
@@ -127,6 +156,7 @@ class Reader {
   }
   const Bytes& b_;
   std::size_t at_ = 0;
+  std::uint8_t format_ = kRecordFormat;
 };
 
 struct Encode {
@@ -137,6 +167,7 @@ struct Encode {
     for (const Uav& u : c.uavs)
       w.uav(u);
     w.destinations(c.destinations);
+    w.objective(c.objective);
   }
   void operator()(const AddDestinations& c) const {
     w.u8(kAddDestinations), w.destinations(c.destinations);
@@ -147,14 +178,18 @@ struct Encode {
   void operator()(const AddUav& c) const { w.u8(kAddUav), w.uav(c.uav); }
   void operator()(const RemoveUav& c) const { w.u8(kRemoveUav), w.str(c.id); }
   void operator()(const UpdateUav& c) const {
-    w.u8(kUpdateUav), w.str(c.id), w.pose(c.pose), w.strings(c.visited);
+    w.u8(kUpdateUav), w.str(c.id), w.pose(c.pose), w.strings(c.visited), w.range(c.max_length);
   }
   void operator()(const SetHome& c) const { w.u8(kSetHome), w.str(c.id), w.pose(c.home); }
+  void operator()(const SetObjective& c) const { w.u8(kSetObjective), w.objective(c.objective); }
 };
 
 void check_format(Reader& r) {
   const std::uint8_t format = r.u8();
-  if (format != kRecordFormat) Reader::fail("unknown format " + std::to_string(format));
+  if (format < 1 || format > kRecordFormat) {
+    Reader::fail("unknown format " + std::to_string(format));
+  }
+  r.set_format(format);
 }
 
 }  // namespace
@@ -177,6 +212,7 @@ Command decode_command(const Bytes& body) {
       for (auto& u : c.uavs)
         u = r.uav();
       c.destinations = r.destinations();
+      if (r.fleet()) c.objective = r.objective();
       out = std::move(c);
       break;
     }
@@ -197,6 +233,7 @@ Command decode_command(const Bytes& body) {
       c.id = r.str();
       c.pose = r.pose();
       c.visited = r.strings();
+      if (r.fleet()) c.max_length = r.range();
       out = std::move(c);
       break;
     }
@@ -207,6 +244,10 @@ Command decode_command(const Bytes& body) {
       out = std::move(c);
       break;
     }
+    case kSetObjective:
+      if (!r.fleet()) Reader::fail("unknown command tag");
+      out = SetObjective{r.objective()};
+      break;
     default:
       Reader::fail("unknown command tag");
   }
@@ -219,6 +260,7 @@ Bytes encode_snapshot(const MissionSnapshot& s) {
   w.u8(kRecordFormat);
   w.u8(kSnapshot);
   w.u64(s.version);
+  w.objective(s.objective);
   w.u32(static_cast<std::uint32_t>(s.uavs.size()));
   for (const auto& u : s.uavs) {
     w.uav(u.uav);
@@ -229,6 +271,7 @@ Bytes encode_snapshot(const MissionSnapshot& s) {
   for (const auto& d : s.destinations) {
     w.str(d.destination.id);
     w.point(d.destination.at);
+    w.u32(d.destination.priority);
     w.u64(d.vertex);
   }
   return std::move(w.out);
@@ -240,6 +283,7 @@ MissionSnapshot decode_snapshot(const Bytes& body) {
   if (r.u8() != kSnapshot) Reader::fail("not a snapshot");
   MissionSnapshot s;
   s.version = r.u64();
+  if (r.fleet()) s.objective = r.objective();
   s.uavs.resize(r.count(61));
   for (auto& u : s.uavs) {
     u.uav = r.uav();
@@ -250,6 +294,7 @@ MissionSnapshot decode_snapshot(const Bytes& body) {
   for (auto& d : s.destinations) {
     d.destination.id = r.str();
     d.destination.at = r.point();
+    if (r.fleet()) d.destination.priority = r.u32();
     d.vertex = r.u64();
   }
   r.end();

@@ -26,8 +26,11 @@ class DecodeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Format of bodies written by this version.
-inline constexpr std::uint8_t kRecordFormat = 1;
+/// Format of bodies written by this version. Format 2 adds the fleet's
+/// fields (a UAV's speed and range, a destination's priority, the
+/// mission's objective, a range in uavs.update, mission.set_objective);
+/// format 1 bodies still decode, with those fields at their defaults.
+inline constexpr std::uint8_t kRecordFormat = 2;
 
 Bytes encode_command(const Command& command);
 Command decode_command(const Bytes& body);

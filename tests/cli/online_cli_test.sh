@@ -60,7 +60,7 @@ ok
 
 # --- routes: the table, --uavs, --json.
 run routes demo; want_rc 0 "routes"
-has "^uav  *stops  *length (m)  sequence" "$work/out"
+has "^uav  *stops  *length (m)  *time (s)  sequence" "$work/out"
 [ "$(grep -cE '^(hawk|kite|owl|swift) ' "$work/out")" = 4 ] || fail "routes: not 4 rows: $(cat "$work/out")"
 run routes demo --uavs hawk,owl; want_rc 0 "routes --uavs"
 grep -qE '^(kite|swift) ' "$work/out" && fail "routes --uavs shows other UAVs: $(cat "$work/out")"
