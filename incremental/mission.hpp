@@ -94,7 +94,7 @@ struct VerifyReport {
   bool edges_match = false;
   bool weight_match = false;
   bool allocation_match = false;
-  bool mva_cache_match = false;    // every cached MVA route equals a freshly flown one
+  bool mva_cache_match = false;  // every cached MVA route equals a freshly flown one
   // served no worse than MVA's routes on the same state (less priority left
   // out, then the objective) whenever MVA's routes keep every range
   bool served_within_mva = false;
@@ -105,8 +105,8 @@ struct VerifyReport {
   bool bound_within_cost = false;  // the reported lower bound ≤ the served objective
   Length incremental_weight = 0.0;
   Length rebuilt_weight = 0.0;
-  Length served_cost = 0.0;  // total length
-  Length mva_cost = 0.0;     // total length
+  Length served_cost = 0.0;     // total length
+  Length mva_cost = 0.0;        // total length
   double incremental_ms = 0.0;  // reading the incremental state's cost and weight
   double rebuild_ms = 0.0;      // the from-scratch forest and routes
   bool replaced = false;        // the rebuilt state replaced the incremental one
@@ -116,17 +116,17 @@ struct VerifyReport {
 /// A copy of what the optimiser needs, taken under the mission's lock and
 /// searched without it (plan_job / apply_plan).
 struct PlanJob {
-  std::uint64_t epoch = 0;                         // the mission's plan epoch when taken
-  std::vector<std::string> uavs;                   // vehicle v is uavs[v]
-  std::vector<VertexId> destinations;              // destination index → vertex
-  std::vector<Uav> vehicles;                       // poses, homes, radii, speeds, ranges
-  std::vector<Point> points;                       // destination index → point
-  std::vector<std::uint32_t> priorities;           // destination index → priority
+  std::uint64_t epoch = 0;                // the mission's plan epoch when taken
+  std::vector<std::string> uavs;          // vehicle v is uavs[v]
+  std::vector<VertexId> destinations;     // destination index → vertex
+  std::vector<Uav> vehicles;              // poses, homes, radii, speeds, ranges
+  std::vector<Point> points;              // destination index → point
+  std::vector<std::uint32_t> priorities;  // destination index → priority
   ObjectiveKind objective = ObjectiveKind::total;
   // the served orders, by index (unassigned destinations are in none)
   std::vector<std::vector<std::uint32_t>> routes;
-  std::vector<std::vector<Angle>> headings;        // their arrival headings
-  Length cost = 0.0;                               // the served total when taken
+  std::vector<std::vector<Angle>> headings;  // their arrival headings
+  Length cost = 0.0;                         // the served total when taken
 };
 
 class Mission {

@@ -232,7 +232,10 @@ ChangeResult Mission::apply_plan(const PlanJob& job,
   // Less priority left out first, then the objective.
   double left = 0.0;
   for (std::size_t i = 0; i < seen.size(); ++i)
-    left += seen[i] ? 0.0 : static_cast<double>(dest_by_id_.at(id_of_vertex_[job.destinations[i]]).dest.priority);
+    left +=
+        seen[i]
+            ? 0.0
+            : static_cast<double>(dest_by_id_.at(id_of_vertex_[job.destinations[i]]).dest.priority);
   const double left_now = unassigned_priority();
   const double value = PlanObjective(objective_, std::move(lengths), speeds).value();
   const double served = plan_objective().value();

@@ -52,8 +52,8 @@ void Mission::range_gaps(VertexId z, std::uint32_t skip,
     // costs at least |a z| + |z b| minus the leg it replaces.
     for (std::size_t g = 0; g <= u.plan.stops.size(); ++g) {
       const Point a = g == 0 ? u.uav.pose.point() : forest_.position(u.plan.stops[g - 1]);
-      const Point b = g < u.plan.stops.size() ? forest_.position(u.plan.stops[g])
-                                              : u.uav.home_pose().point();
+      const Point b =
+          g < u.plan.stops.size() ? forest_.position(u.plan.stops[g]) : u.uav.home_pose().point();
       if (distance(a, zp) + distance(zp, b) - u.plan.legs[g].length <= room) {
         gaps.emplace_back(u.slot, g);
       }

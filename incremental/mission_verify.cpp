@@ -98,8 +98,9 @@ VerifyReport Mission::verify() {
   // MVA's routes are the guarantee where they keep every range: then the
   // plan leaves nothing out and is no worse under the objective.
   const double mva = mva_value();
-  r.served_within_mva = !mva_within_ranges() ||
-                        (unassigned_.empty() && plan_objective().value() <= mva + 1e-9 * std::max(1.0, mva));
+  r.served_within_mva =
+      !mva_within_ranges() ||
+      (unassigned_.empty() && plan_objective().value() <= mva + 1e-9 * std::max(1.0, mva));
   r.destinations_once = true;
   std::size_t total_served = 0;
   for (int c : served)
@@ -110,8 +111,8 @@ VerifyReport Mission::verify() {
     out += left ? 1 : 0;
     r.destinations_once = r.destinations_once && served[d.vertex] == (left ? 0 : 1);
   }
-  r.destinations_once = r.destinations_once && out == unassigned_.size() &&
-                        total_served + out == dest_by_id_.size();
+  r.destinations_once =
+      r.destinations_once && out == unassigned_.size() && total_served + out == dest_by_id_.size();
   const double objective = objective_cost();
   r.bound_within_cost = lower_bound() <= objective + 1e-9 * std::max(1.0, objective);
   r.ok = r.edges_match && r.weight_match && r.allocation_match && r.mva_cache_match &&

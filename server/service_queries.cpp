@@ -158,8 +158,11 @@ void Service::notify(Entry& e, const std::string& name, const ChangeResult& chan
     // pages through the legs.
     json summary = json::array();
     for (const MissionRoute& r : routes) {
-      summary.push_back(
-          {{"uav", r.uav}, {"length", r.length}, {"time", r.time}, {"stops", r.sequence.size()}, {"end", "home"}});
+      summary.push_back({{"uav", r.uav},
+                         {"length", r.length},
+                         {"time", r.time},
+                         {"stops", r.sequence.size()},
+                         {"end", "home"}});
     }
     params["routes"] = std::move(summary);
     params["routes_omitted"] = true;

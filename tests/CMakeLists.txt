@@ -42,10 +42,12 @@ add_executable(uavroute_tests
   core/leg_geometry_test.cpp
   incremental/forest_test.cpp
   incremental/mission_test.cpp
+  incremental/mission_fleet_test.cpp
   incremental/plan_test.cpp
   server/service_test.cpp
   server/protocol_examples_test.cpp
   server/fleet_protocol_test.cpp
+  server/fleet_mission_test.cpp
   server/hardening_test.cpp
   server/store_test.cpp
   server/store_contract.cpp

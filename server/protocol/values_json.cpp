@@ -329,7 +329,7 @@ json route_to_json(const MissionRoute& r) {
                     {"length", l.length},
                     {"arrival_heading", l.arrival_heading}});
   }
-  json out = {{"uav", r.uav},   {"sequence", r.sequence}, {"end", "home"},
+  json out = {{"uav", r.uav},       {"sequence", r.sequence}, {"end", "home"},
               {"length", r.length}, {"time", r.time},         {"legs", legs}};
   if (r.range_short) out["range_short"] = true;
   return out;
