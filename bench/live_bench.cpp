@@ -35,6 +35,12 @@ constexpr const char* kDescription =
     "last change, it records the served cost and the state; afterwards it solves\n"
     "each recorded state with `best` from scratch and prints served / best, then\n"
     "the round trip of every change (median, p99) and the mission's verification.\n"
+    "With --objective makespan and --range R the UAVs fly at speeds V x 0.8, 1.0,\n"
+    "1.2, start with R metres of range and report what is left with every pose (R\n"
+    "less what they flew); a second connection subscribes and checks every served\n"
+    "route of every version against the range in force at it; --join T adds a UAV\n"
+    "with range R at T seconds and reports the unassigned destinations before and\n"
+    "right after.\n"
     "Start the server with its defaults (scripts/serve) to measure what users get.";
 
 struct Options {
@@ -47,16 +53,21 @@ struct Options {
   double speed = 15;
   double side = 20000;
   std::size_t seed = 1;
+  std::string objective = "total";
+  double range = 0;  // metres; 0: none
+  double join = 0;   // seconds; 0: no UAV joins
 };
 
 struct Model {
   std::vector<Uav> uavs;
   std::map<std::string, Point> live;
+  ObjectiveKind objective = ObjectiveKind::total;
   Problem problem() const {
     Problem p;
     p.uavs = uavs;
     for (const auto& [id, at] : live)
       p.destinations.push_back({id, at});
+    p.objective = objective;
     return p;
   }
 };
@@ -64,12 +75,14 @@ struct Model {
 struct Sample {
   double t;
   double served;
+  std::size_t unassigned;
   Problem state;
 };
 
 class LiveRun {
  public:
-  explicit LiveRun(const Options& o) : o_(o), client_(o.server), rng_(o.seed), u_(0.0, o.side) {}
+  explicit LiveRun(const Options& o)
+      : o_(o), client_(o.server), watcher_(o.server), rng_(o.seed), u_(0.0, o.side) {}
 
   int run() {
     create();
@@ -84,13 +97,16 @@ class LiveRun {
         if (k < o_.uavs) fly(k);
         if (k == o_.uavs) add();
         if (k == o_.uavs + 1 && tick % 3 == 2) cancel();
+        watch();
       }
+      if (o_.join > 0 && tick + 1 == static_cast<long>(o_.join)) join();
       if (tick + 1 >= static_cast<long>(next_sample)) {
         record(static_cast<double>(tick + 1));
         next_sample += o_.sample;
       }
     }
     record(o_.seconds);  // right after the last change, with no pause
+    watch();
     report();
     client_.call("mission.delete", {{"mission", name_}});
     return 0;
@@ -103,23 +119,74 @@ class LiveRun {
     std::vector<Point> bases;
     for (std::size_t b = 0; b < o_.bases; ++b)
       bases.push_back({u_(rng_), u_(rng_)});
-    for (std::size_t k = 0; k < o_.uavs; ++k) {
-      const Point base = bases[k % bases.size()];
-      Uav u{"u" + std::to_string(k),
-            {base.x, base.y, 0.0},
-            60.0 + 20.0 * (k % 3),
-            0.0,
-            Pose{base.x, base.y, 0.0}};
-      model_.uavs.push_back(u);
-      uavs.push_back({{"id", u.id}, {"x", base.x}, {"y", base.y}, {"turn_radius", u.turn_radius}});
-    }
+    bases_ = bases;
+    model_.objective = o_.objective == "makespan" ? ObjectiveKind::makespan : ObjectiveKind::total;
+    for (std::size_t k = 0; k < o_.uavs; ++k)
+      uavs.push_back(new_uav(k));
     for (std::size_t k = 0; k < o_.destinations; ++k) {
       const std::string id = "d" + std::to_string(next_++);
       const Point p{u_(rng_), u_(rng_)};
       model_.live[id] = p;
       dests.push_back({{"id", id}, {"x", p.x}, {"y", p.y}});
     }
-    client_.call("mission.create", {{"mission", name_}, {"uavs", uavs}, {"destinations", dests}});
+    client_.call(
+        "mission.create",
+        {{"mission", name_}, {"uavs", uavs}, {"destinations", dests}, {"objective", o_.objective}});
+    watcher_.call("mission.subscribe", {{"mission", name_}});
+  }
+
+  // UAV k of the model and its JSON (speed and range only when asked for).
+  json new_uav(std::size_t k) {
+    const Point base = bases_[k % bases_.size()];
+    Uav u{"u" + std::to_string(k),
+          {base.x, base.y, 0.0},
+          60.0 + 20.0 * (k % 3),
+          0.0,
+          Pose{base.x, base.y, 0.0}};
+    const bool fleet = o_.objective == "makespan" || o_.range > 0;
+    u.speed = fleet ? o_.speed * (0.8 + 0.2 * static_cast<double>(k % 3)) : 1.0;
+    if (o_.range > 0) u.max_length = o_.range;
+    model_.uavs.push_back(u);
+    ranges_[u.id] = {{0, u.max_length}};
+    json j = {{"id", u.id}, {"x", base.x}, {"y", base.y}, {"turn_radius", u.turn_radius}};
+    if (fleet) j["speed"] = u.speed;
+    if (u.max_length) j["max_length"] = *u.max_length;
+    return j;
+  }
+
+  void join() {
+    const std::size_t before = unassigned_now();
+    const json r =
+        timed(add_ms_, "uavs.add", {{"mission", name_}, {"uav", new_uav(model_.uavs.size())}});
+    ranges_[model_.uavs.back().id] = {
+        {r["version"].get<std::uint64_t>(), model_.uavs.back().max_length}};
+    joined_ = {before, unassigned_now()};
+  }
+
+  std::size_t unassigned_now() {
+    return client_.call("routes.get", {{"mission", name_}, {"max_legs", 1}})["unassigned"].size();
+  }
+
+  // Every served route of every version published so far, against the
+  // range its UAV had reported at that version.
+  void watch() {
+    while (auto n = watcher_.next_notification(std::chrono::milliseconds(0))) {
+      if ((*n)["method"] != "routes.changed") continue;
+      const json& p = (*n)["params"];
+      const std::uint64_t version = p["version"].get<std::uint64_t>();
+      ++versions_;
+      for (const json& r : p["routes"]) {
+        const auto& history = ranges_.at(r["uav"].get<std::string>());
+        std::optional<double> range;
+        for (const auto& [v, len] : history) {
+          if (v <= version) range = len;
+        }
+        ++routes_checked_;
+        if (range && !r.value("range_short", false) && r["length"].get<double>() > *range) {
+          ++over_range_;
+        }
+      }
+    }
   }
 
   json timed(std::vector<double>& into, const std::string& method, const json& params) {
@@ -132,6 +199,7 @@ class LiveRun {
   // UAV k flies towards the first stop of its served route for one second.
   void fly(std::size_t k) {
     Uav& u = model_.uavs[k];
+    const Point was = u.pose.point();
     const json r = client_.call("routes.get", {{"mission", name_}, {"uavs", {u.id}}});
     const json& seq = r["routes"][0]["sequence"];
     Point target = u.home_pose().point();
@@ -141,7 +209,7 @@ class LiveRun {
       target = model_.live.at(next);
     }
     const double d = distance(u.pose.point(), target);
-    const double step = o_.speed * 1.0;
+    const double step = u.speed == 1.0 ? o_.speed : u.speed;
     json visited = json::array();
     if (d > 0) u.pose.heading = std::atan2(target.y - u.pose.y, target.x - u.pose.x);
     if (d <= step && !next.empty()) {
@@ -153,10 +221,14 @@ class LiveRun {
       u.pose.x += f * (target.x - u.pose.x);
       u.pose.y += f * (target.y - u.pose.y);
     }
-    timed(pose_ms_, "uavs.update",
-          {{"mission", name_},
-           {"uav", {{"id", u.id}, {"x", u.pose.x}, {"y", u.pose.y}, {"heading", u.pose.heading}}},
-           {"visited", visited}});
+    json report = {{"id", u.id}, {"x", u.pose.x}, {"y", u.pose.y}, {"heading", u.pose.heading}};
+    if (u.max_length) {  // the battery: what is left after what it flew
+      u.max_length = std::max(0.0, *u.max_length - distance(was, u.pose.point()));
+      report["max_length"] = *u.max_length;
+    }
+    const json r =
+        timed(pose_ms_, "uavs.update", {{"mission", name_}, {"uav", report}, {"visited", visited}});
+    if (u.max_length) ranges_[u.id].emplace_back(r["version"].get<std::uint64_t>(), u.max_length);
   }
 
   void add() {
@@ -178,26 +250,40 @@ class LiveRun {
 
   void record(double t) {
     const json r = client_.call("routes.get", {{"mission", name_}, {"max_legs", 1}});
-    samples_.push_back({t, r["cost"].get<double>(), model_.problem()});
+    samples_.push_back({t, r["cost"].get<double>(), r["unassigned"].size(), model_.problem()});
   }
 
   void report() {
     std::printf("mission %s: %zu UAVs at %zu bases, %zu destinations at the start, %.0f s\n",
                 name_.c_str(), o_.uavs, o_.bases, o_.destinations, o_.seconds);
     const json v = client_.call("mission.verify", {{"mission", name_}});
-    std::printf("verify: %s (served %.1f m, MVA %.1f m)\n", v["ok"].get<bool>() ? "ok" : "FAILED",
-                v["served_cost"].get<double>(), v["mva_cost"].get<double>());
+    std::printf("verify: %s (served %.1f m, MVA %.1f m; within ranges: %s)\n",
+                v["ok"].get<bool>() ? "ok" : "FAILED", v["served_cost"].get<double>(),
+                v["mva_cost"].get<double>(), v.value("within_ranges", false) ? "yes" : "NO");
     std::printf(
-        "\n| t (s) | destinations | served (m) | best from scratch (m) | served / best |\n");
-    std::printf("|---|---|---|---|---|\n");
+        "objective %s; %zu versions published, %zu served routes checked against their "
+        "ranges: %zu over\n",
+        o_.objective.c_str(), versions_, routes_checked_, over_range_);
+    if (joined_) {
+      std::printf(
+          "a UAV with range %.0f m joined at %.0f s: unassigned %zu before, %zu right after\n",
+          o_.range, o_.join, joined_->first, joined_->second);
+    }
+    const char* unit = o_.objective == "makespan" ? "s" : "m";
+    std::printf(
+        "\n| t (s) | destinations | served (%s) | unassigned | best from scratch (%s) | "
+        "best's unassigned | served / best |\n",
+        unit, unit);
+    std::printf("|---|---|---|---|---|---|---|\n");
     double worst_after_10 = 0.0, last = 0.0;
     for (const Sample& s : samples_) {
       const Solution best = solve_best(s.state);
       const double ratio = s.served / best.cost;
       if (s.t > 10.0) worst_after_10 = std::max(worst_after_10, ratio);
       last = ratio;
-      std::printf("| %.0f | %zu | %.0f | %.0f | %.3f |\n", s.t, s.state.destinations.size(),
-                  s.served, best.cost, ratio);
+      std::printf("| %.0f | %zu | %.0f | %zu | %.0f | %zu | %.3f |\n", s.t,
+                  s.state.destinations.size(), s.served, s.unassigned, best.cost,
+                  best.unassigned.size(), ratio);
       std::fflush(stdout);
     }
     std::vector<double> all = pose_ms_;
@@ -218,6 +304,7 @@ class LiveRun {
 
   Options o_;
   client::Client client_;
+  client::Client watcher_;  // subscribed: every version's changed routes
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> u_;
   std::string name_;
@@ -225,6 +312,11 @@ class LiveRun {
   long next_ = 0;
   std::vector<Sample> samples_;
   std::vector<double> pose_ms_, add_ms_, remove_ms_;
+  std::vector<Point> bases_;
+  // Per UAV, the range in force from each version on.
+  std::map<std::string, std::vector<std::pair<std::uint64_t, std::optional<double>>>> ranges_;
+  std::size_t versions_ = 0, routes_checked_ = 0, over_range_ = 0;
+  std::optional<std::pair<std::size_t, std::size_t>> joined_;
 };
 
 }  // namespace
@@ -253,6 +345,15 @@ void add_live_bench(CLI::App& app, cli::Context& ctx) {
       ->capture_default_str();
   cmd->add_option("--side", o->side, "L, the side of the square (m)")
       ->check(cli::number_in(10, 1e7))
+      ->capture_default_str();
+  cmd->add_option("--objective", o->objective, "what the mission minimises")
+      ->check(CLI::IsMember({"total", "makespan"}))
+      ->capture_default_str();
+  cmd->add_option("--range", o->range, "R, each UAV's range at the start (m; 0: none)")
+      ->check(cli::number_in(0, 1e12))
+      ->capture_default_str();
+  cmd->add_option("--join", o->join, "T, a UAV with range R joins after T seconds (0: none)")
+      ->check(cli::number_in(0, 86400))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "random seed")
       ->check(cli::whole_number(0, 1LL << 62))

@@ -270,7 +270,8 @@ class Mission {
 
   // The plan's repairs (mission_plan.cpp). plan_insert puts z where the
   // objective grows least within the ranges, or lists it unassigned (false).
-  bool plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip = kNoSlot);
+  bool plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip = kNoSlot,
+                   bool local = true);
   void plan_remove(VertexId z, std::vector<std::string>& changed);
   void plan_take_over(UavState& fresh, std::vector<std::string>& changed);
   void plan_set(UavState& u, PlanRoute route);

@@ -31,20 +31,23 @@ void Mission::plan_set(UavState& u, PlanRoute route) {
     plan_owner_[v] = u.slot;
 }
 
-bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip) {
+bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip,
+                          bool local) {
   // Candidate places: next to z's neighbours in the plane (two Delaunay
   // rings), at the start of nearby UAVs' routes, and at both ends of the
   // route of the UAV whose tree holds z — never a scan of every position.
   // Under makespan every route's ends too (an idle UAV far away may be the
   // one to take it), and when none of them keeps its range, every gap of
-  // every route that a straight bound does not rule out.
+  // every route that a straight bound does not rule out (at once when not
+  // `local`: a destination tried again, which seldom fits).
+  local = local || !ranged();
   std::vector<std::pair<std::uint32_t, std::size_t>> gaps;
   auto route_ends = [&](const UavState& u) {
     if (u.slot == skip) return;
     gaps.emplace_back(u.slot, 0);
     gaps.emplace_back(u.slot, u.plan.stops.size());
   };
-  for (VertexId w : forest_.nearby(z, 2)) {
+  for (VertexId w : local ? forest_.nearby(z, 2) : std::vector<VertexId>{}) {
     if (forest_.is_uav(w)) {
       route_ends(uav_by_id_.at(id_of_vertex_[w]));
       continue;
@@ -55,8 +58,8 @@ bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::ui
     gaps.emplace_back(s, i);
     gaps.emplace_back(s, i + 1);
   }
-  route_ends(uav_by_id_.at(id_of_vertex_[forest_.owner(z)]));
-  if (objective_ != ObjectiveKind::total) {
+  if (local) route_ends(uav_by_id_.at(id_of_vertex_[forest_.owner(z)]));
+  if (local && objective_ != ObjectiveKind::total) {
     for (const std::string& id : uav_order_)
       route_ends(uav_by_id_.at(id));
   }

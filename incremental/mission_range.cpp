@@ -107,7 +107,7 @@ void Mission::plan_reassign(std::vector<std::string>& changed) {
     return a.first != b.first ? a.first > b.first : a.second < b.second;
   });
   for (const auto& [p, v] : order)
-    plan_insert(v, changed);
+    plan_insert(v, changed, kNoSlot, false);
 }
 
 void Mission::plan_rebuild() {
