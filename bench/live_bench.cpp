@@ -226,9 +226,10 @@ class LiveRun {
       u.max_length = std::max(0.0, *u.max_length - distance(was, u.pose.point()));
       report["max_length"] = *u.max_length;
     }
-    const json r =
+    const json done =
         timed(pose_ms_, "uavs.update", {{"mission", name_}, {"uav", report}, {"visited", visited}});
-    if (u.max_length) ranges_[u.id].emplace_back(r["version"].get<std::uint64_t>(), u.max_length);
+    if (u.max_length)
+      ranges_[u.id].emplace_back(done["version"].get<std::uint64_t>(), u.max_length);
   }
 
   void add() {

@@ -48,7 +48,7 @@ struct MethodInfo {
   MethodKind kind;
 };
 
-inline constexpr std::size_t kMethodCount = 17;
+inline constexpr std::size_t kMethodCount = 18;
 std::span<const MethodInfo> methods();
 const MethodInfo* find_method(std::string_view name);
 std::string_view method_name(Method m);
