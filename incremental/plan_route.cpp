@@ -36,6 +36,7 @@ Leg RouteFlyer::leg_to(Pose from, const PlanRoute& r, std::size_t next) const {
 }
 
 void RouteFlyer::fly(PlanRoute& r, const std::vector<Angle>& headings) const {
+  r.settled = false;  // the caller says when these are the optimiser's headings
   r.legs.clear();
   Pose pose = uav_.pose;
   for (std::size_t i = 0; i < r.stops.size(); ++i) {
