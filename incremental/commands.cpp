@@ -77,6 +77,7 @@ struct Validator {
     for (std::size_t i = 0; i < c.uavs.size(); ++i)
       check_uav(c.uavs[i], at("uavs", i), ids);
     check_destinations(c.destinations, "destinations", ids);
+    if (c.origin) check_lat_lon(*c.origin, "origin");
     if (!c.destinations.empty() && c.uavs.empty()) {
       throw Error(Errc::infeasible, "destinations", "a mission needs a UAV before destinations");
     }
@@ -118,6 +119,7 @@ struct Validator {
 struct Applier {
   Mission& m;
   ChangeResult operator()(const CreateMission& c) const {
+    m.set_origin(c.origin);
     ChangeResult last{m.version(), {}};
     for (const Uav& u : c.uavs)
       last = m.apply_add_uav(u);

@@ -8,11 +8,13 @@
 // and the UAVs whose routes changed.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
 
+#include "core/geo_frame.hpp"
 #include "core/problem.hpp"
 
 namespace uavroute {
@@ -20,10 +22,14 @@ namespace uavroute {
 class Mission;
 struct ChangeResult;
 
-/// mission.create: the mission's first UAVs and destinations.
+/// mission.create: the mission's first UAVs and destinations, and for a
+/// mission given in WGS84 the origin of its plane (positions here are
+/// always the plane's; the origin is kept so that answers go back in the
+/// frame the mission was created in, also after a restart).
 struct CreateMission {
   std::vector<Uav> uavs;
   std::vector<Destination> destinations;
+  std::optional<LatLon> origin;
 };
 /// destinations.add
 struct AddDestinations {

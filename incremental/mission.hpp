@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,7 @@ struct MissionSnapshot {
   std::uint64_t version = 0;
   std::vector<UavEntry> uavs;                  // in insertion order
   std::vector<DestinationEntry> destinations;  // by vertex
+  std::optional<LatLon> origin;                // a WGS84 mission's (CreateMission)
 };
 
 struct ChangeResult {
@@ -161,6 +163,11 @@ class Mission {
   std::size_t vertex_slots() const { return forest_.slot_count(); }
   /// The current problem (UAV poses and homes, destinations), e.g. to solve.
   Problem problem() const;
+  /// A WGS84 mission's origin (its plane is GeographicLib's LocalCartesian
+  /// there: core/geo_frame.hpp); none for a planar mission. Set once, by
+  /// mission.create, and kept by snapshot and restore.
+  const std::optional<LatLon>& origin() const { return origin_; }
+  void set_origin(const std::optional<LatLon>& origin) { origin_ = origin; }
 
   VerifyReport verify();
 
@@ -250,6 +257,7 @@ class Mission {
   std::uint64_t version_ = 0;
   std::uint64_t epoch_ = 0;
   std::uint64_t state_version_ = 0;  // the version of the last change of the state
+  std::optional<LatLon> origin_;
   std::uint64_t tight_version_ = static_cast<std::uint64_t>(-1);  // the state it bounds
   Length tight_bound_ = 0.0;
 };

@@ -31,6 +31,7 @@ class Renumbering {
 MissionSnapshot Mission::snapshot() const {
   MissionSnapshot s;
   s.version = version_;
+  s.origin = origin_;
   for (const std::string& id : uav_order_) {
     const UavState& u = uav_by_id_.at(id);
     s.uavs.push_back({u.uav, u.vertex, u.anchor});
@@ -78,6 +79,7 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
   }
   m.version_ = s.version;
   m.state_version_ = s.version;
+  m.origin_ = s.origin;
   return m;
 }
 

@@ -28,6 +28,7 @@ add_library(uavroute_server STATIC
   plan_optimiser.cpp
   request_handler.cpp
   mission_map.cpp
+  mission_frame.cpp
 )
 uavroute_layer(uavroute_server server)
 target_link_libraries(uavroute_server

@@ -71,15 +71,21 @@ bool live_mission_view(Service& service, const std::string& name, protocol::MapV
   std::vector<MissionRoute> routes;
   std::uint64_t version = 0;
   double cost = 0, bound = 0;
+  std::optional<LatLon> origin;
   const bool live = service.with_live_mission(name, [&](const Mission& m) {
+    origin = m.origin();
     problem = m.problem();
     routes = m.routes();
     version = m.version();
     cost = m.cost();
     bound = m.lower_bound();
   });
-  if (live) out = map_from_mission(name, problem, routes, version, cost, bound);
-  return live;
+  if (!live) return false;
+  out = map_from_mission(name, problem, routes, version, cost, bound);
+  // A WGS84 mission's view is in lon/lat around its own origin, as it was
+  // given (the plane is the GeoFrame's, so placing it there is exact).
+  if (origin) out = protocol::place_on_earth(out, *origin);
+  return true;
 }
 
 json mission_map(Service& service, const json& params) {

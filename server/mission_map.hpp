@@ -29,8 +29,9 @@ protocol::MapView map_from_mission(const std::string& name, const Problem& probl
                                    const std::vector<MissionRoute>& routes, std::uint64_t version,
                                    double cost, double lower_bound);
 
-/// The view of mission `name` when it is live (copied under its lock);
-/// false when it is not (unknown, restoring, unavailable, deleted).
+/// The view of mission `name` when it is live (copied under its lock), in
+/// its frame (lon/lat for a WGS84 mission); false when it is not (unknown,
+/// restoring, unavailable, deleted).
 bool live_mission_view(Service& service, const std::string& name, protocol::MapView& out);
 
 /// mission.map's answer: params {mission}; the view as protocol::map_to_json

@@ -139,6 +139,7 @@ json Service::list(const json& p, const std::shared_ptr<Subscriber>&) {
                    {"destinations", e->mission.destination_count()},
                    {"cost", e->mission.cost()},
                    {"lower_bound", e->mission.lower_bound()}});
+      if (e->mission.origin()) item["frame"] = "wgs84";
     } else {
       item["state"] = e->state == State::restoring ? "restoring" : "unavailable";
       if (!e->problem.empty()) item["problem"] = e->problem;

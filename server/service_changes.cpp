@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.hpp"
+#include "server/mission_frame.hpp"
 #include "server/protocol/errors.hpp"
 #include "server/protocol/line.hpp"
 #include "server/protocol/read.hpp"
@@ -73,12 +74,22 @@ json Service::create(const json& p, const std::shared_ptr<Subscriber>&) {
 }
 
 json Service::change(const json& p, const std::shared_ptr<Subscriber>&, std::string_view method) {
-  const Command cmd = command_from_json(method, p);
+  // Positions and headings are in the mission's frame: the one of the
+  // mission the request names (the plane when there is none; the request
+  // then fails on its mission as before, after its own fields are checked).
+  std::optional<LatLon> origin;
+  if (p.is_object() && p.contains("mission") && p.at("mission").is_string()) {
+    with_live_mission(p.at("mission").get<std::string>(),
+                      [&](const Mission& m) { origin = m.origin(); });
+  }
+  Command cmd = command_from_json(method, p, frame_of(origin));
   const std::string name = mission_param(p);
   const EntryPtr e = find_entry(name);
   std::lock_guard<std::mutex> lock(e->lock);
   check_live(*e, name);
   Mission& m = e->mission;
+  // Created again under its name in another frame meanwhile: read again.
+  if (m.origin() != origin) cmd = command_from_json(method, p, frame_of(m.origin()));
   validate_or_throw(cmd, m);
   if (is_noop(cmd)) return change_to_json({m.version(), {}});
   const std::uint64_t version = m.version() + 1;
@@ -91,7 +102,7 @@ json Service::change(const json& p, const std::shared_ptr<Subscriber>&, std::str
   const auto destinations_before = static_cast<std::int64_t>(m.destination_count());
   ChangeResult r;
   try {
-    r = apply(cmd, m);
+    r = uavroute::apply(cmd, m);  // not std::apply (cmd is not const)
   } catch (const std::exception& ex) {
     // A validated command that the engine cannot apply is a bug; the log
     // has it, so the mission is taken out of service rather than diverge

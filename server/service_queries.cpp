@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "server/mission_frame.hpp"
 #include "server/protocol/errors.hpp"
 #include "server/protocol/line.hpp"
 #include "server/protocol/read.hpp"
@@ -19,8 +20,9 @@ namespace {
 
 // Legs [from, from + count) of a route, with its sequence cut to match; the
 // route's own length and the slice's place are kept.
-json route_slice(const MissionRoute& r, std::size_t from, std::size_t count) {
-  json j = route_to_json(r);
+json route_slice(const MissionRoute& r, std::size_t from, std::size_t count,
+                 const WireFrame& wire) {
+  json j = route_to_json(r, wire.frame, wire.end);
   const std::size_t total = r.legs.size();
   if (from == 0 && count >= total) return j;
   json legs = json::array(), seq = json::array();
@@ -44,6 +46,7 @@ json Service::routes(const json& p, const std::shared_ptr<Subscriber>&) {
   std::lock_guard<std::mutex> lock(e->lock);
   check_live(*e, name);
   const Mission& m = e->mission;
+  const WireFrame wire = wire_frame(m);
   std::vector<MissionRoute> all;
   try {
     all = m.routes(q.uavs);
@@ -72,7 +75,7 @@ json Service::routes(const json& p, const std::shared_ptr<Subscriber>&) {
       break;
     }
     const std::size_t take = std::min(left, budget);
-    out.push_back(route_slice(all[i], from, take));
+    out.push_back(route_slice(all[i], from, take, wire));
     budget -= take;
     if (take < left) {
       next = {{"uav", all[i].uav}, {"offset", from + take}};
@@ -86,6 +89,7 @@ json Service::routes(const json& p, const std::shared_ptr<Subscriber>&) {
                  {"lower_bound", lb},
                  {"gap", lb > 0 ? json(m.cost() / lb - 1.0) : json(nullptr)},
                  {"routes", std::move(out)}};
+  if (wire.frame.geographic()) wire.frame.describe(result);
   if (!next.is_null()) result["next"] = std::move(next);
   return result;
 }
@@ -155,8 +159,10 @@ void Service::notify(Entry& e, const std::string& name, const ChangeResult& chan
                  {"cost", e.mission.cost()},
                  {"lower_bound", e.mission.lower_bound()},
                  {"removed", removed}};
+  const WireFrame wire = wire_frame(e.mission);
+  if (wire.frame.geographic()) wire.frame.describe(params);
   if (legs <= kMaxLegsPerAnswer) {
-    params["routes"] = routes_to_json(routes);
+    params["routes"] = routes_to_json(routes, wire.frame, wire.end);
   } else {
     // Too large for one line: each changed route's summary; routes.get
     // pages through the legs.

@@ -52,6 +52,7 @@ add_executable(uavroute_tests
   server/metrics_test.cpp
   server/net_units_test.cpp
   server/formats_test.cpp
+  server/geo_mission_test.cpp
   server/mission_map_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_server
@@ -98,6 +99,8 @@ if(TARGET uavroute-bench)
 endif()
 add_test(NAME cli.online COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/online_cli_test.sh
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/demo.jsonl)
+add_test(NAME cli.geo_demo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/geo_demo_test.sh
+  $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/zurich.jsonl)
 add_test(NAME cli.auth COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/auth_cli_test.sh
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> $<TARGET_FILE:make_test_certificate>)
 find_program(UAVROUTE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -14,24 +14,40 @@ json pose_to_json(const Pose& p) {
   return {{"x", p.x}, {"y", p.y}, {"heading", p.heading}};
 }
 
-std::vector<Destination> destinations_from_json(const json& params, const char* key,
-                                                bool required) {
+std::vector<Destination> destinations_from_json(const json& params, const char* key, bool required,
+                                                const Frame& frame) {
   const json& a = read_array(params, "", key, required);
   std::vector<Destination> out;
   out.reserve(a.size());
   for (std::size_t i = 0; i < a.size(); ++i)
-    out.push_back(destination_from_json(a[i], index_path(key, i)));
+    out.push_back(destination_from_json(a[i], index_path(key, i), frame));
   return out;
 }
 
 Command create_from_json(const json& p) {
-  require_object(p, "", {"mission", "uavs", "destinations"});
+  require_object(p, "", {"mission", "frame", "origin", "uavs", "destinations"});
   CreateMission c;
   const json& uavs = read_array(p, "", "uavs");
+  const Frame frame = frame_from_json(p, uavs.empty() ? nullptr : &uavs[0]);
+  if (frame.geographic()) c.origin = frame.geo().origin();
   for (std::size_t i = 0; i < uavs.size(); ++i)
-    c.uavs.push_back(uav_from_json(uavs[i], index_path("uavs", i)));
-  c.destinations = destinations_from_json(p, "destinations", false);
+    c.uavs.push_back(uav_from_json(uavs[i], index_path("uavs", i), frame));
+  c.destinations = destinations_from_json(p, "destinations", false, frame);
   return c;
+}
+
+// A pose of uavs.update ("uav": id and pose) or uavs.set_home ("home").
+Pose framed_pose(const json& j, const std::string& where, const Frame& frame, bool with_id,
+                 bool heading_required) {
+  frame.refuse_other_keys(j, where);
+  if (frame.geographic()) {
+    with_id ? require_object(j, where, {"id", "lat", "lon", "heading"})
+            : require_object(j, where, {"lat", "lon", "heading"});
+  } else {
+    with_id ? require_object(j, where, {"id", "x", "y", "heading"})
+            : require_object(j, where, {"x", "y", "heading"});
+  }
+  return frame.read_pose(j, where, heading_required);
 }
 
 Uav uav_members(const json& j, const std::string& where, const Frame& frame) {
@@ -236,11 +252,11 @@ json solution_to_json(const Problem& problem, const Solution& s, const Frame& fr
   return out;
 }
 
-Command command_from_json(std::string_view method, const json& p) {
+Command command_from_json(std::string_view method, const json& p, const Frame& frame) {
   if (method == "mission.create") return create_from_json(p);
   if (method == "destinations.add") {
     require_object(p, "", {"mission", "destinations"});
-    return AddDestinations{destinations_from_json(p, "destinations", true)};
+    return AddDestinations{destinations_from_json(p, "destinations", true, frame)};
   }
   if (method == "destinations.remove") {
     require_object(p, "", {"mission", "ids"});
@@ -249,7 +265,7 @@ Command command_from_json(std::string_view method, const json& p) {
   if (method == "uavs.add") {
     require_object(p, "", {"mission", "uav"});
     read_object(p, "", "uav");
-    return AddUav{uav_from_json(p.at("uav"), "uav")};
+    return AddUav{uav_from_json(p.at("uav"), "uav", frame)};
   }
   if (method == "uavs.remove") {
     require_object(p, "", {"mission", "id"});
@@ -258,15 +274,14 @@ Command command_from_json(std::string_view method, const json& p) {
   if (method == "uavs.update") {
     require_object(p, "", {"mission", "uav", "visited"});
     const json& u = read_object(p, "", "uav");
-    require_object(u, "uav", {"id", "x", "y", "heading"});
-    return UpdateUav{read_string(u, "uav", "id"), read_pose(u, "uav", true),
-                     read_strings(p, "", "visited", false)};
+    const Pose pose = framed_pose(u, "uav", frame, true, true);
+    return UpdateUav{read_string(u, "uav", "id"), pose, read_strings(p, "", "visited", false)};
   }
   if (method == "uavs.set_home") {
     require_object(p, "", {"mission", "id", "home"});
     const json& h = read_object(p, "", "home");
-    require_object(h, "home", {"x", "y", "heading"});
-    return SetHome{read_string(p, "", "id"), read_pose(h, "home", false)};
+    const Pose home = framed_pose(h, "home", frame, false, false);
+    return SetHome{read_string(p, "", "id"), home};
   }
   throw ProtocolError(kMethodNotFound, "method", "'" + std::string(method) + "' is no change");
 }
@@ -305,13 +320,16 @@ json command_to_json(const Command& command) {
   return std::visit(ToJson{}, command);
 }
 
-json route_to_json(const MissionRoute& r) {
+json route_to_json(const MissionRoute& r, const Frame& frame, const LegEnd& end) {
   json legs = json::array();
   for (const MissionLeg& l : r.legs) {
+    const double heading = frame.geographic()
+                               ? frame.heading_out(end(r.uav, l.to), l.arrival_heading)
+                               : l.arrival_heading;
     legs.push_back({{"to", l.to},
                     {"word", std::string(word_name(l.word))},
                     {"length", l.length},
-                    {"arrival_heading", l.arrival_heading}});
+                    {"arrival_heading", heading}});
   }
   return {{"uav", r.uav},
           {"sequence", r.sequence},
@@ -320,10 +338,11 @@ json route_to_json(const MissionRoute& r) {
           {"legs", legs}};
 }
 
-json routes_to_json(const std::vector<MissionRoute>& routes) {
+json routes_to_json(const std::vector<MissionRoute>& routes, const Frame& frame,
+                    const LegEnd& end) {
   json out = json::array();
   for (const MissionRoute& r : routes)
-    out.push_back(route_to_json(r));
+    out.push_back(route_to_json(r, frame, end));
   return out;
 }
 

@@ -5,6 +5,7 @@
 // (docs/schema/problem.schema.json).
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -48,14 +49,22 @@ json problem_to_json(const Problem& p, const Frame& frame = {});
 json solution_to_json(const Problem& problem, const Solution& solution, const Frame& frame = {});
 
 /// The typed command of a mutating method from its params (which may hold
-/// `mission` besides the command's own fields). Types and shapes are
-/// checked here, values by validate() (commands.hpp).
-Command command_from_json(std::string_view method, const json& params);
+/// `mission` besides the command's own fields), positions and headings in
+/// the mission's `frame` (mission.create reads its own: "frame", "origin",
+/// and keeps a wgs84 origin in CreateMission::origin). Types and shapes
+/// are checked here, values by validate() (commands.hpp).
+Command command_from_json(std::string_view method, const json& params, const Frame& frame = {});
 /// The params of a command (without `mission`).
 json command_to_json(const Command& command);
 
-json route_to_json(const MissionRoute& route);
-json routes_to_json(const std::vector<MissionRoute>& routes);
+/// Where a leg of a UAV's route ends (a destination's id, or "home"): what
+/// a geographic frame needs to turn its arrival heading into degrees.
+using LegEnd = std::function<Point(const std::string& uav, const std::string& to)>;
+/// A live route; arrival headings in `frame`'s unit (`end` is required
+/// when the frame is geographic).
+json route_to_json(const MissionRoute& route, const Frame& frame = {}, const LegEnd& end = {});
+json routes_to_json(const std::vector<MissionRoute>& routes, const Frame& frame = {},
+                    const LegEnd& end = {});
 json verify_to_json(const VerifyReport& report);
 json change_to_json(const ChangeResult& change);
 

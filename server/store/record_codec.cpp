@@ -3,6 +3,9 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <optional>
+
+#include "core/error.hpp"
 
 namespace uavroute::server {
 
@@ -18,6 +21,7 @@ enum Tag : std::uint8_t {
   kSetHome = 7,
   kSnapshot = 100,
 };
+constexpr std::uint8_t kOriginMark = 0x6f;  // 'o'
 
 class Writer {
  public:
@@ -54,6 +58,12 @@ class Writer {
     u32(static_cast<std::uint32_t>(v.size()));
     for (const auto& d : v)
       str(d.id), point(d.at);
+  }
+  // The frame closes a create record and a snapshot (format 2): 0 for the
+  // plane, or the mark and a WGS84 mission's origin.
+  void origin(const std::optional<LatLon>& o) {
+    if (!o) return u8(0);
+    u8(kOriginMark), f64(o->lat), f64(o->lon);
   }
 };
 
@@ -116,6 +126,20 @@ class Reader {
       d.id = str(), d.at = point();
     return v;
   }
+  // What Writer::origin wrote (a format 1 body has no frame: the plane).
+  std::optional<LatLon> origin(std::uint8_t format) {
+    if (format < 2) return std::nullopt;
+    const std::uint8_t frame = u8();
+    if (frame == 0) return std::nullopt;
+    if (frame != kOriginMark) fail("bad frame");
+    LatLon o{f64(), f64()};
+    try {
+      check_lat_lon(o, "origin");
+    } catch (const Error&) {
+      fail("origin out of range");
+    }
+    return o;
+  }
   void end() const {
     if (at_ != b_.size()) fail("trailing bytes");
   }
@@ -137,6 +161,7 @@ struct Encode {
     for (const Uav& u : c.uavs)
       w.uav(u);
     w.destinations(c.destinations);
+    w.origin(c.origin);
   }
   void operator()(const AddDestinations& c) const {
     w.u8(kAddDestinations), w.destinations(c.destinations);
@@ -152,9 +177,14 @@ struct Encode {
   void operator()(const SetHome& c) const { w.u8(kSetHome), w.str(c.id), w.pose(c.home); }
 };
 
-void check_format(Reader& r) {
+// Format 1 (before frames) is still read; it differs only in having no
+// frame at the end of create records and snapshots.
+std::uint8_t check_format(Reader& r) {
   const std::uint8_t format = r.u8();
-  if (format != kRecordFormat) Reader::fail("unknown format " + std::to_string(format));
+  if (format != 1 && format != kRecordFormat) {
+    Reader::fail("unknown format " + std::to_string(format));
+  }
+  return format;
 }
 
 }  // namespace
@@ -168,7 +198,7 @@ Bytes encode_command(const Command& command) {
 
 Command decode_command(const Bytes& body) {
   Reader r(body);
-  check_format(r);
+  const std::uint8_t format = check_format(r);
   Command out;
   switch (r.u8()) {
     case kCreate: {
@@ -177,6 +207,7 @@ Command decode_command(const Bytes& body) {
       for (auto& u : c.uavs)
         u = r.uav();
       c.destinations = r.destinations();
+      c.origin = r.origin(format);
       out = std::move(c);
       break;
     }
@@ -231,12 +262,13 @@ Bytes encode_snapshot(const MissionSnapshot& s) {
     w.point(d.destination.at);
     w.u64(d.vertex);
   }
+  w.origin(s.origin);
   return std::move(w.out);
 }
 
 MissionSnapshot decode_snapshot(const Bytes& body) {
   Reader r(body);
-  check_format(r);
+  const std::uint8_t format = check_format(r);
   if (r.u8() != kSnapshot) Reader::fail("not a snapshot");
   MissionSnapshot s;
   s.version = r.u64();
@@ -252,6 +284,7 @@ MissionSnapshot decode_snapshot(const Bytes& body) {
     d.destination.at = r.point();
     d.vertex = r.u64();
   }
+  s.origin = r.origin(format);
   r.end();
   return s;
 }

@@ -26,8 +26,9 @@ class DecodeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Format of bodies written by this version.
-inline constexpr std::uint8_t kRecordFormat = 1;
+/// Format of bodies written by this version (2: create records and
+/// snapshots end with the mission's frame; format 1 bodies are still read).
+inline constexpr std::uint8_t kRecordFormat = 2;
 
 Bytes encode_command(const Command& command);
 Command decode_command(const Bytes& body);

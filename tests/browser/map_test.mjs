@@ -2,16 +2,17 @@
 // changes streamed through the JSON-RPC protocol, and the page checked to
 // follow them — routes drawn from each UAV's position through its stops,
 // UAV markers where the UAVs are, the figures of routes.get — and to come
-// back by itself after the server restarts. Every wait has a deadline: a
-// page that stops updating fails the test.
-//   node map_test.mjs UAVROUTED WORKDIR [SCREENSHOT.png] [CHROMIUM]
+// back by itself after the server restarts; then the geographic demo
+// scenario, replayed change by change, drawn in lon/lat. Every wait has a
+// deadline: a page that stops updating fails the test.
+//   node map_test.mjs UAVROUTED WORKDIR SCENARIO.jsonl [SCREENSHOT.png] [CHROMIUM]
 import { spawn } from "node:child_process";
 import { createRequire } from "node:module";
 import fs from "node:fs";
 import net from "node:net";
 import path from "node:path";
 
-const [uavrouted, work, screenshot, browserPath] = process.argv.slice(2);
+const [uavrouted, work, scenario, screenshot, browserPath] = process.argv.slice(2);
 const require = createRequire(path.join(path.resolve(work), "package.json"));
 const { chromium } = require("playwright-core");
 const deadlineMs = 15000;
@@ -163,6 +164,28 @@ async function main() {
     delete positions.d2;
     s = await agrees(page, rpc, "field", positions);
     check(s.destinations === 4, "the removed destination gone after the restart");
+
+    // The geographic demo (scenarios/zurich.jsonl, in WGS84): replayed
+    // through the protocol, drawn in lon/lat where the scenario puts
+    // everything, followed change by change; its picture is the README's.
+    const geo = {};
+    const events = fs.readFileSync(scenario, "utf8").trim().split("\n").map((l) => JSON.parse(l));
+    for (const [i, e] of events.entries()) {
+      const p = e.params;
+      for (const u of p.uavs || []) geo[u.id] = [u.lon, u.lat];
+      for (const d of p.destinations || []) geo[d.id] = [d.lon, d.lat];
+      if (p.uav) geo[p.uav.id] = [p.uav.lon, p.uav.lat];
+      await rpc.call(e.method, {mission: "zurich", ...p});
+      if (i === 0) {  // the page opened on the mission once it exists
+        await page.goto(`http://127.0.0.1:${httpPort}/?mission=zurich`);
+        await until("the page connects", () => page.evaluate(() => window.uavmap.state().connected));
+      }
+      // Checked along the way and at the end: the page follows every change.
+      if (i % 40 === 20 || i === events.length - 1) s = await agrees(page, rpc, "zurich", geo);
+    }
+    const served = await rpc.call("routes.get", {mission: "zurich"});
+    check(served.frame === "wgs84", "the demo answers in WGS84");
+    check(s.uavs.length === 5, "the demo's five UAVs drawn");
     await page.screenshot({path: screenshot || path.join(work, "map.png")});
   } finally {
     await browser.close();

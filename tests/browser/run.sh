@@ -3,6 +3,8 @@
 # from npm, into the build directory) and Debian's chromium when missing,
 # then runs map_test.mjs against a uavrouted of its own.
 #   tests/browser/run.sh UAVROUTED WORKDIR [SCREENSHOT.png]
+# (the screenshot is of the geographic demo, scenarios/zurich.jsonl:
+# docs/map.png is taken this way).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 uavrouted="$1"
@@ -25,4 +27,5 @@ cp "$here/package.json" "$work/package.json"
 if [ ! -d "$work/node_modules/playwright-core" ]; then
   (cd "$work" && npm install --no-audit --no-fund --loglevel=error)
 fi
-NODE_PATH="$work/node_modules" node "$here/map_test.mjs" "$uavrouted" "$work" "${3:-}" "$browser"
+NODE_PATH="$work/node_modules" node "$here/map_test.mjs" "$uavrouted" "$work" \
+  "$here/../../scenarios/zurich.jsonl" "${3:-}" "$browser"
