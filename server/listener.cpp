@@ -42,7 +42,8 @@ Listener::Listener(asio::io_context& io, tcp::acceptor acceptor, SessionContext&
       ctx_(ctx),
       tls_(tls),
       backoff_timer_(io),
-      reserve_fd_(open_reserve()) {}
+      reserve_fd_(open_reserve()),
+      fd_refusal_(overloaded("out of file descriptors; retry later") + "\n") {}
 
 Listener::~Listener() {
   if (reserve_fd_ >= 0) ::close(reserve_fd_);
@@ -124,9 +125,8 @@ void Listener::shed_waiting() {
         ::accept4(acceptor_.native_handle(), nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd >= 0) {
       if (!tls_) {
-        const std::string line = overloaded("out of file descriptors; retry later") + "\n";
         [[maybe_unused]] const auto sent =
-            ::send(fd, line.data(), line.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+            ::send(fd, fd_refusal_.data(), fd_refusal_.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
       }
       ::close(fd);
       ctx_.metrics.refused.with("fd_exhausted").inc();

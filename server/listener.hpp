@@ -10,6 +10,7 @@
 #include <boost/asio.hpp>
 #include <boost/asio/ssl.hpp>
 #include <chrono>
+#include <string>
 
 #include "server/session.hpp"
 
@@ -46,6 +47,10 @@ class Listener {
   std::chrono::milliseconds backoff_{0};
   std::size_t errors_in_row_ = 0;
   int reserve_fd_ = -1;
+  // The refusal sent when out of descriptors, made once: the shedding path
+  // runs with no descriptor free, where nothing but system calls belongs
+  // (UBSan's dynamic-type checks, for one, need a descriptor of their own).
+  const std::string fd_refusal_;
   bool stopped_ = false;
 };
 

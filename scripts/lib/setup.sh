@@ -95,3 +95,18 @@ uavroute_build_sanitized() {
     -DUAVROUTE_FUZZ=ON -DUAVROUTE_BUILD_BENCHMARKS=OFF -DUAVROUTE_WERROR=ON "${launcher[@]}"
   cmake --build build-asan -j"$(nproc)"
 }
+
+# The ctest names (a regular expression for ctest -E) the sanitizer stage
+# leaves out, each for a reason written here and in docs/testing.md:
+# - the 100,000-point MST agreement: minutes under the sanitizers; the
+#   release run covers it, and the smaller agreements run here;
+# - the layer probes: they compile, they run nothing;
+# - in the CI set (ci) also the end-to-end, PostgreSQL, CLI, Python and
+#   schema tests: they drive the same code through processes, and under
+#   the sanitizers they would take most of the CI time (UAVROUTE_SANITIZE=1
+#   runs them).
+uavroute_sanitize_skipped() {
+  local skip="100,000|^layers: "
+  [ "$1" = "ci" ] && skip="$skip|^e2e/|^pg[/.]|^cli\\.|^python\\.|^schema\\."
+  echo "$skip"
+}

@@ -77,11 +77,13 @@ std::string temp_dir(const std::string& tag) {
 // After a restart a stored mission answers "restoring" (-32011) until its
 // log is replayed; this waits until it answers.
 json call_when_restored(Client& c, const std::string& method, const json& params) {
-  for (int i = 0;; ++i) {
+  // A bound against a restore that never ends, not a measure of its speed.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  for (;;) {
     try {
       return c.call(method, params);
     } catch (const RpcError& e) {
-      if (e.code() != -32011 || i > 1000) throw;
+      if (e.code() != -32011 || std::chrono::steady_clock::now() > deadline) throw;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   }
@@ -192,8 +194,14 @@ TEST_CASE("e2e: kill -9 during a stream loses nothing acknowledged", "[e2e][dura
     c.call("mission.create",
            {{"mission", "m"}, {"uavs", {{{"id", "u"}, {"x", 0}, {"y", 0}, {"turn_radius", 20}}}}});
     std::atomic<bool> stop{false};
+    std::atomic<int> acked_count{0};
+    std::atomic<bool> client_done{false};
+    // The kill comes after some acknowledged adds, however slow the server
+    // is (a loaded machine, the sanitizer build), and 300 ms into the stream.
     std::thread killer([&] {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      while (acked_count < 20 && !client_done)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
       server.stop(SIGKILL);
       stop = true;
     });
@@ -206,10 +214,12 @@ TEST_CASE("e2e: kill -9 during a stream loses nothing acknowledged", "[e2e][dura
         c.call("destinations.add",
                {{"mission", "m"}, {"destinations", {{{"id", id}, {"x", u(rng)}, {"y", u(rng)}}}}});
         acked.insert(id);
+        ++acked_count;
       } catch (const std::exception&) {
         break;  // the server died under us
       }
     }
+    client_done = true;
     killer.join();
   }
   REQUIRE(acked.size() > 10);
@@ -302,15 +312,16 @@ TEST_CASE("e2e: a subscriber that stops reading cannot stall the server", "[e2e]
   // The slow subscriber: subscribes, then never reads again.
   Client slow(server.address());
   slow.call("mission.subscribe", {{"mission", "m"}});
-  const auto t0 = std::chrono::steady_clock::now();
+  // The writer is never blocked by the reader: each call is answered within
+  // the client's request timeout (5 s), or it throws and the test fails. (Not
+  // a bound on the whole stream: that measures the machine, and the
+  // sanitizer build is several times slower.)
   for (int i = 0; i < 400; ++i) {
     const std::string id = "x" + std::to_string(i);
-    c.call("destinations.add",
-           {{"mission", "m"}, {"destinations", {{{"id", id}, {"x", 5.5 * i}, {"y", -7.0}}}}});
+    REQUIRE_NOTHROW(
+        c.call("destinations.add",
+               {{"mission", "m"}, {"destinations", {{{"id", id}, {"x", 5.5 * i}, {"y", -7.0}}}}}));
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  CHECK(seconds < 60.0);  // the writer was never blocked by the reader
   // The server dropped the slow connection: its stats say one connection.
   for (int i = 0; i < 50 && c.call("server.stats")["connections"] != 1; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -252,11 +253,14 @@ HttpResponse http_get(const std::string& address, const std::string& target,
 
 nlohmann::json call_when_restored(client::Client& c, const std::string& method,
                                   const nlohmann::json& params) {
-  for (int i = 0;; ++i) {
+  // A bound against a restore that never ends, not a measure of its speed
+  // (the sanitizer build on a loaded machine restores several times slower).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  for (;;) {
     try {
       return c.call(method, params);
     } catch (const client::RpcError& e) {
-      if (e.code() != -32011 || i > 2000) throw;
+      if (e.code() != -32011 || std::chrono::steady_clock::now() > deadline) throw;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
