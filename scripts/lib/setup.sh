@@ -101,12 +101,17 @@ uavroute_build_sanitized() {
 # - the 100,000-point MST agreement: minutes under the sanitizers; the
 #   release run covers it, and the smaller agreements run here;
 # - the layer probes: they compile, they run nothing;
+# - the end-to-end test of finding 10 (out of file descriptors): its server
+#   runs with every descriptor in use on purpose, and there UBSan's vptr
+#   check reports any object as "invalid vptr" (on a cache miss it needs a
+#   descriptor of its own); the runtime does not let a suppression reach
+#   that report, and the release run covers the test;
 # - in the CI set (ci) also the end-to-end, PostgreSQL, CLI, Python and
 #   schema tests: they drive the same code through processes, and under
 #   the sanitizers they would take most of the CI time (UAVROUTE_SANITIZE=1
 #   runs them).
 uavroute_sanitize_skipped() {
-  local skip="100,000|^layers: "
+  local skip="100,000|^layers: |out of file descriptors, it keeps accepting"
   [ "$1" = "ci" ] && skip="$skip|^e2e/|^pg[/.]|^cli\\.|^python\\.|^schema\\."
   echo "$skip"
 }

@@ -107,11 +107,13 @@ inline std::string temp_dir(const std::string& tag) {
 /// A call that waits while the mission is still being restored (-32011).
 inline nlohmann::json call_when_restored(client::Client& c, const std::string& method,
                                          const nlohmann::json& params) {
-  for (int i = 0;; ++i) {
+  // A bound against a restore that never ends, not a measure of its speed.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  for (;;) {
     try {
       return c.call(method, params);
     } catch (const client::RpcError& e) {
-      if (e.code() != -32011 || i > 2000) throw;
+      if (e.code() != -32011 || std::chrono::steady_clock::now() > deadline) throw;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   }
