@@ -80,6 +80,7 @@ struct Validator {
     for (std::size_t i = 0; i < c.uavs.size(); ++i)
       check_uav(c.uavs[i], at("uavs", i), ids);
     check_destinations(c.destinations, "destinations", ids);
+    if (c.origin) check_lat_lon(*c.origin, "origin");
     if (!c.destinations.empty() && c.uavs.empty()) {
       throw Error(Errc::infeasible, "destinations", "a mission needs a UAV before destinations");
     }
@@ -123,6 +124,7 @@ struct Validator {
 struct Applier {
   Mission& m;
   ChangeResult operator()(const CreateMission& c) const {
+    m.set_origin(c.origin);
     ChangeResult last{m.version(), {}};
     m.start_with_objective(c.objective);  // before the plan is built: no version of its own
     for (const Uav& u : c.uavs)

@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/geo_frame.hpp"
 #include "core/problem.hpp"
 
 namespace uavroute {
@@ -21,12 +22,16 @@ namespace uavroute {
 class Mission;
 struct ChangeResult;
 
-/// mission.create: the mission's first UAVs and destinations, and what its
-/// plan minimises.
+/// mission.create: the mission's first UAVs and destinations, what its
+/// plan minimises, and for a mission given in WGS84 the origin of its plane
+/// (positions here are always the plane's; the origin is kept so that
+/// answers go back in the frame the mission was created in, also after a
+/// restart).
 struct CreateMission {
   std::vector<Uav> uavs;
   std::vector<Destination> destinations;
   ObjectiveKind objective = ObjectiveKind::total;
+  std::optional<LatLon> origin = std::nullopt;
 };
 /// destinations.add
 struct AddDestinations {

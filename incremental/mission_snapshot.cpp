@@ -32,6 +32,7 @@ MissionSnapshot Mission::snapshot() const {
   MissionSnapshot s;
   s.version = version_;
   s.objective = objective_;
+  s.origin = origin_;
   for (const std::string& id : uav_order_) {
     const UavState& u = uav_by_id_.at(id);
     s.uavs.push_back({u.uav, u.vertex, u.anchor});
@@ -89,6 +90,7 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
   }
   m.version_ = s.version;
   m.state_version_ = s.version;
+  m.origin_ = s.origin;
   return m;
 }
 

@@ -143,6 +143,7 @@ json Service::list(const json& p, const std::shared_ptr<Subscriber>&) {
                    {"objective", objective_name(e->mission.objective())},
                    {"cost", e->mission.objective_cost()},
                    {"lower_bound", e->mission.lower_bound()}});
+      if (e->mission.origin()) item["frame"] = "wgs84";
     } else {
       item["state"] = e->state == State::restoring ? "restoring" : "unavailable";
       if (!e->problem.empty()) item["problem"] = e->problem;

@@ -3,6 +3,9 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <optional>
+
+#include "core/error.hpp"
 
 namespace uavroute::server {
 
@@ -19,6 +22,7 @@ enum Tag : std::uint8_t {
   kSetObjective = 8,
   kSnapshot = 100,
 };
+constexpr std::uint8_t kOriginMark = 0x6f;  // 'o'
 
 class Writer {
  public:
@@ -45,7 +49,7 @@ class Writer {
     f64(u.turn_radius);
     u8(u.home ? 1 : 0);
     if (u.home) pose(*u.home);
-    f64(u.speed);  // format 2
+    f64(u.speed);  // format 3
     range(u.max_length);
   }
   void range(const std::optional<double>& r) {
@@ -63,15 +67,21 @@ class Writer {
     for (const auto& d : v)
       str(d.id), point(d.at), u32(d.priority);
   }
+  // The frame closes a create record and a snapshot (formats 2, 3): 0 for the
+  // plane, or the mark and a WGS84 mission's origin.
+  void origin(const std::optional<LatLon>& o) {
+    if (!o) return u8(0);
+    u8(kOriginMark), f64(o->lat), f64(o->lon);
+  }
 };
 
 class Reader {
  public:
   explicit Reader(const Bytes& b) : b_(b) {}
-  /// Format 1 bodies (before the fleet's fields) have no speeds, ranges,
-  /// priorities or objectives: they read as the defaults.
+  /// Bodies of formats 1 and 2 (before the fleet's fields) have no speeds,
+  /// ranges, priorities or objectives: they read as the defaults.
   void set_format(std::uint8_t f) { format_ = f; }
-  bool fleet() const { return format_ >= 2; }
+  bool fleet() const { return format_ >= 3; }
   std::uint8_t u8() {
     need(1);
     return b_[at_++];
@@ -145,6 +155,20 @@ class Reader {
     }
     return v;
   }
+  // What Writer::origin wrote (a format 1 body has no frame: the plane).
+  std::optional<LatLon> origin(std::uint8_t format) {
+    if (format < 2) return std::nullopt;
+    const std::uint8_t frame = u8();
+    if (frame == 0) return std::nullopt;
+    if (frame != kOriginMark) fail("bad frame");
+    LatLon o{f64(), f64()};
+    try {
+      check_lat_lon(o, "origin");
+    } catch (const Error&) {
+      fail("origin out of range");
+    }
+    return o;
+  }
   void end() const {
     if (at_ != b_.size()) fail("trailing bytes");
   }
@@ -168,6 +192,7 @@ struct Encode {
       w.uav(u);
     w.destinations(c.destinations);
     w.objective(c.objective);
+    w.origin(c.origin);
   }
   void operator()(const AddDestinations& c) const {
     w.u8(kAddDestinations), w.destinations(c.destinations);
@@ -184,12 +209,15 @@ struct Encode {
   void operator()(const SetObjective& c) const { w.u8(kSetObjective), w.objective(c.objective); }
 };
 
-void check_format(Reader& r) {
+// Formats 1 (no frame, no fleet fields) and 2 (the frame, no fleet fields)
+// are still read; see kRecordFormat.
+std::uint8_t check_format(Reader& r) {
   const std::uint8_t format = r.u8();
   if (format < 1 || format > kRecordFormat) {
     Reader::fail("unknown format " + std::to_string(format));
   }
   r.set_format(format);
+  return format;
 }
 
 }  // namespace
@@ -203,7 +231,7 @@ Bytes encode_command(const Command& command) {
 
 Command decode_command(const Bytes& body) {
   Reader r(body);
-  check_format(r);
+  const std::uint8_t format = check_format(r);
   Command out;
   switch (r.u8()) {
     case kCreate: {
@@ -213,6 +241,7 @@ Command decode_command(const Bytes& body) {
         u = r.uav();
       c.destinations = r.destinations();
       if (r.fleet()) c.objective = r.objective();
+      c.origin = r.origin(format);
       out = std::move(c);
       break;
     }
@@ -274,12 +303,13 @@ Bytes encode_snapshot(const MissionSnapshot& s) {
     w.u32(d.destination.priority);
     w.u64(d.vertex);
   }
+  w.origin(s.origin);
   return std::move(w.out);
 }
 
 MissionSnapshot decode_snapshot(const Bytes& body) {
   Reader r(body);
-  check_format(r);
+  const std::uint8_t format = check_format(r);
   if (r.u8() != kSnapshot) Reader::fail("not a snapshot");
   MissionSnapshot s;
   s.version = r.u64();
@@ -297,6 +327,7 @@ MissionSnapshot decode_snapshot(const Bytes& body) {
     if (r.fleet()) d.destination.priority = r.u32();
     d.vertex = r.u64();
   }
+  s.origin = r.origin(format);
   r.end();
   return s;
 }

@@ -26,11 +26,13 @@ class DecodeError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Format of bodies written by this version. Format 2 adds the fleet's
-/// fields (a UAV's speed and range, a destination's priority, the
-/// mission's objective, a range in uavs.update, mission.set_objective);
-/// format 1 bodies still decode, with those fields at their defaults.
-inline constexpr std::uint8_t kRecordFormat = 2;
+/// Format of bodies written by this version. Format 3: the fleet's fields
+/// (a UAV's speed and range, a destination's priority, the mission's
+/// objective, a range in uavs.update, mission.set_objective) and, closing
+/// create records and snapshots, the mission's frame. Format 2 bodies
+/// (the frame, no fleet fields) and format 1 bodies (neither) still decode,
+/// the missing fields at their defaults.
+inline constexpr std::uint8_t kRecordFormat = 3;
 
 Bytes encode_command(const Command& command);
 Command decode_command(const Bytes& body);

@@ -1,10 +1,11 @@
 // Live missions with the fleet's fields through JSON-RPC: mission.create
 // with an objective, speeds, ranges and priorities; uavs.update with the
 // remaining range; mission.set_objective; bad values named and nothing
-// changed; the record format keeping every field (and reading format 1);
+// changed; the record format keeping every field (and reading formats 1, 2);
 // a restart (with and without a snapshot) serving the same mission.
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <filesystem>
 #include <random>
 #include <set>
@@ -143,7 +144,7 @@ TEST_CASE("fleet mission over JSON-RPC: bad values name the field and change not
   CHECK(call(s, "routes.get", {{"mission", "f"}})["result"] == before);
 }
 
-TEST_CASE("fleet mission: the record format keeps every field, and reads format 1",
+TEST_CASE("fleet mission: the record format keeps every field, and reads formats 1 and 2",
           "[server][fleet][store]") {
   Uav u{"u", {1, 2, 3}, 10.0, 0.0, std::nullopt};
   u.speed = 3.5;
@@ -185,7 +186,28 @@ TEST_CASE("fleet mission: the record format keeps every field, and reads format 
   CHECK_FALSE(c.uavs[0].max_length);
   CHECK(c.destinations[0].priority == 1);
   CHECK(c.objective == ObjectiveKind::total);
+  CHECK_FALSE(c.origin);
   CHECK_THROWS_AS(decode_command(Bytes{1, 8, 1}), DecodeError);  // no set_objective in format 1
+  // Format 2 (frames, before the fleet's fields): the same body closed by
+  // the frame, here a WGS84 origin; the fleet's fields at their defaults.
+  Bytes framed = create;
+  framed[0] = 2;
+  framed.push_back(0x6f);
+  for (const double deg : {47.3769, 8.5417}) {
+    std::uint8_t raw[8];
+    std::memcpy(raw, &deg, 8);
+    framed.insert(framed.end(), raw, raw + 8);
+  }
+  const auto c2 = std::get<CreateMission>(decode_command(framed));
+  REQUIRE(c2.origin);
+  CHECK(c2.origin->lat == 47.3769);
+  CHECK(c2.uavs[0].speed == 1.0);
+  CHECK(c2.destinations[0].priority == 1);
+  CHECK(c2.objective == ObjectiveKind::total);
+  Bytes unframed = create;
+  unframed[0] = 2;  // a format 2 create record must end with its frame
+  CHECK_THROWS_AS(decode_command(unframed), DecodeError);
+  CHECK_THROWS_AS(decode_command(Bytes{2, 8, 1}), DecodeError);  // nor in format 2
   Bytes later = encode_command(SetObjective{ObjectiveKind::total});
   later[0] = kRecordFormat + 1;
   CHECK_THROWS_AS(decode_command(later), DecodeError);

@@ -55,13 +55,16 @@ std::map<std::string, json> restart(const std::string& dir,
 
 TEST_CASE("store: every command and a snapshot survive the record format", "[server][store]") {
   const std::vector<Command> commands = {
-      CreateMission{{{"u", {1.5, -2.25, 0.1}, 30.0, 0.0, Pose{4, 5, 6}}}, {{"d", {7, 8}}}},
+      CreateMission{
+          {{"u", {1.5, -2.25, 0.1}, 30.0, 0.0, Pose{4, 5, 6}}}, {{"d", {7, 8}}}, ObjectiveKind::total, std::nullopt},
+      CreateMission{{}, {}, ObjectiveKind::makespan, LatLon{47.3769, 8.5417}},
       AddDestinations{{{"x", {1e7, -1e7}}, {"ü", {0.1, 0.2}}}},
       RemoveDestinations{{"x", "y"}},
       AddUav{{"v", {9, 10, -3.0}, 0.0, 0.0, std::nullopt}},
       RemoveUav{"v"},
       UpdateUav{"u", {1, 2, 3}, {"d"}},
-      SetHome{"u", {-1, -2, 0.5}}};
+      SetHome{"u", {-1, -2, 0.5}},
+      SetObjective{ObjectiveKind::makespan}};
   for (const Command& c : commands) {
     const Bytes body = encode_command(c);
     CHECK(encode_command(decode_command(body)) == body);
