@@ -55,8 +55,10 @@ std::map<std::string, json> restart(const std::string& dir,
 
 TEST_CASE("store: every command and a snapshot survive the record format", "[server][store]") {
   const std::vector<Command> commands = {
-      CreateMission{
-          {{"u", {1.5, -2.25, 0.1}, 30.0, 0.0, Pose{4, 5, 6}}}, {{"d", {7, 8}}}, ObjectiveKind::total, std::nullopt},
+      CreateMission{{{"u", {1.5, -2.25, 0.1}, 30.0, 0.0, Pose{4, 5, 6}}},
+                    {{"d", {7, 8}}},
+                    ObjectiveKind::total,
+                    std::nullopt},
       CreateMission{{}, {}, ObjectiveKind::makespan, LatLon{47.3769, 8.5417}},
       AddDestinations{{{"x", {1e7, -1e7}}, {"ü", {0.1, 0.2}}}},
       RemoveDestinations{{"x", "y"}},
