@@ -36,3 +36,7 @@ if(UAVROUTE_BUILD_TESTS)
   target_link_libraries(fleet_objective_bench PRIVATE uavroute_core uavroute_oracles
     uavroute_warnings)
 endif()
+
+# A live mission with landing sites: per change against a full CF (docs/benchmarks.md).
+add_executable(landing_bench landing_bench.cpp)
+target_link_libraries(landing_bench PRIVATE uavroute_incremental uavroute_core uavroute_source_root uavroute_warnings)

@@ -39,7 +39,7 @@ void check_cf_input(const Problem& problem) {
 // from the depot to the terminal), walk it, shortcut, end at the terminal.
 Route route_through_tree(const Problem& problem, const std::vector<Edge>& forest,
                          const std::vector<std::vector<std::pair<std::size_t, std::size_t>>>& adj,
-                         std::size_t d) {
+                         std::size_t d, bool dubins) {
   const std::size_t m = problem.uavs.size();
   const std::size_t nv = adj.size();
   // Parents from the depot, to find its terminal and the path to it.
@@ -76,16 +76,30 @@ Route route_through_tree(const Problem& problem, const std::vector<Edge>& forest
   for (VertexId v : walk) {
     if (v >= 2 * m) seq.push_back(v - 2 * m);
   }
-  Route r = fly_free_headings(problem, d, std::move(seq), problem.terminals[term - m].at, false);
+  Route r = fly_free_headings(problem, d, std::move(seq), problem.terminals[term - m].at, dubins);
   r.terminal = term - m;
   return r;
 }
 
 }  // namespace
 
+std::vector<Route> cf_routes(const Problem& problem, const ConstrainedForest& cf, bool dubins) {
+  const std::size_t m = problem.uavs.size();
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> adj(2 * m +
+                                                                    problem.destinations.size());
+  for (std::size_t i = 0; i < cf.edges.size(); ++i) {
+    adj[cf.edges[i].u].emplace_back(cf.edges[i].v, i);
+    adj[cf.edges[i].v].emplace_back(cf.edges[i].u, i);
+  }
+  std::vector<Route> routes;
+  routes.reserve(m);
+  for (std::size_t d = 0; d < m; ++d)
+    routes.push_back(route_through_tree(problem, cf.edges, adj, d, dubins));
+  return routes;
+}
+
 Solution solve_cf(const Problem& problem) {
   check_cf_input(problem);
-  const std::size_t m = problem.uavs.size();
   // Vertices: depots 0 .. m-1, terminals m .. 2m-1, destinations 2m .. .
   CfPoints points;
   for (const Uav& u : problem.uavs)
@@ -94,15 +108,9 @@ Solution solve_cf(const Problem& problem) {
     points.terminals.push_back(t.at);
   points.destinations = destination_points(problem);
   const ConstrainedForest cf = constrained_forest(points);
-  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> adj(points.size());
-  for (std::size_t i = 0; i < cf.edges.size(); ++i) {
-    adj[cf.edges[i].u].emplace_back(cf.edges[i].v, i);
-    adj[cf.edges[i].v].emplace_back(cf.edges[i].u, i);
-  }
   Solution s;
   s.algorithm = "cf";
-  for (std::size_t d = 0; d < m; ++d)
-    s.routes.push_back(route_through_tree(problem, cf.edges, adj, d));
+  s.routes = cf_routes(problem, cf, false);
   s.cost = total_length(s.routes);
   s.lower_bound = cf.weight;
   return s;

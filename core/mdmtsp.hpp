@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "core/constrained_forest.hpp"
 #include "core/problem.hpp"
@@ -30,5 +31,16 @@
 namespace uavroute {
 
 Solution solve_cf(const Problem& problem);
+
+/// CF's routes on a given constrained forest of the problem's points
+/// (vertices as CfPoints numbers them: UAVs, terminals, destinations): UAV
+/// i's tree doubled minus its depot–terminal path, walked, shortcut and
+/// flown from the UAV's pose with free headings to its tree's terminal:
+/// algorithm S legs when `dubins` (what a live mission flies), straight
+/// ones otherwise (solve_cf).
+/// The problem is not validated again (a live mission's forest, whose
+/// depots are where it holds the UAVs, flown from their latest poses).
+/// O(N) per route.
+std::vector<Route> cf_routes(const Problem& problem, const ConstrainedForest& forest, bool dubins);
 
 }  // namespace uavroute

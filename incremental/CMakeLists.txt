@@ -9,7 +9,9 @@ target_compile_features(uavroute_incremental_cgal PRIVATE cxx_std_20)
 add_library(uavroute_incremental STATIC
   commands.cpp
   forest_remove.cpp
+  landing.cpp
   mission.cpp
+  mission_landing.cpp
   mission_plan.cpp
   mission_snapshot.cpp
   mission_verify.cpp

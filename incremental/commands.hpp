@@ -20,10 +20,14 @@ namespace uavroute {
 class Mission;
 struct ChangeResult;
 
-/// mission.create: the mission's first UAVs and destinations.
+/// mission.create: the mission's first UAVs and destinations, and its
+/// landing sites: with any, every UAV's route ends at one (at most one UAV
+/// each, as many sites as UAVs at least), and the mission stays one with
+/// landing sites.
 struct CreateMission {
   std::vector<Uav> uavs;
   std::vector<Destination> destinations;
+  std::vector<Terminal> terminals;
 };
 /// destinations.add
 struct AddDestinations {
@@ -53,8 +57,18 @@ struct SetHome {
   Pose home;
 };
 
+/// terminals.add: landing sites, free until a UAV needs one.
+struct AddTerminals {
+  std::vector<Terminal> terminals;
+};
+/// terminals.remove: a free site goes; a site in use is replaced by the
+/// free site nearest to it (none free: infeasible, nothing changed).
+struct RemoveTerminals {
+  std::vector<std::string> ids;
+};
+
 using Command = std::variant<CreateMission, AddDestinations, RemoveDestinations, AddUav, RemoveUav,
-                             UpdateUav, SetHome>;
+                             UpdateUav, SetHome, AddTerminals, RemoveTerminals>;
 
 /// The wire method of a command ("destinations.add", ...).
 std::string_view command_method(const Command& command);

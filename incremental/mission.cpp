@@ -33,6 +33,12 @@ ChangeResult Mission::update_uav(const std::string& id, const Pose& pose,
 ChangeResult Mission::set_home(const std::string& id, const Pose& home) {
   return apply(SetHome{id, home});
 }
+ChangeResult Mission::add_terminals(const std::vector<Terminal>& terminals) {
+  return apply(AddTerminals{terminals});
+}
+ChangeResult Mission::remove_terminals(const std::vector<std::string>& ids) {
+  return apply(RemoveTerminals{ids});
+}
 
 void Mission::name_vertex(VertexId v, const std::string& id) {
   if (id_of_vertex_.size() <= v) id_of_vertex_.resize(v + 1);
@@ -51,6 +57,7 @@ void Mission::collect_touched(std::vector<VertexId>& owners) const {
 }
 
 void Mission::refresh_mva(std::vector<VertexId> owners) {
+  if (landing_) return;  // the fallback is CF's routes (landing_refresh, at the commit)
   std::sort(owners.begin(), owners.end());
   owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
   for (VertexId o : owners) {
@@ -61,6 +68,7 @@ void Mission::refresh_mva(std::vector<VertexId> owners) {
 }
 
 ChangeResult Mission::commit(std::vector<std::string> changed, bool state) {
+  if (landing_ && state) landing_refresh(changed);
   plan_within_mva(changed);
   compact_if_sparse();
   std::sort(changed.begin(), changed.end());
@@ -114,9 +122,10 @@ ChangeResult Mission::apply_add_uav(const Uav& uav) {
   name_vertex(v, uav.id);
   const auto slot = static_cast<std::uint32_t>(uav_of_slot_.size());
   uav_of_slot_.push_back(uav.id);
-  UavState state{uav, v, uav.pose.point(), slot, {}, {}};
+  UavState state{uav, v, uav.pose.point(), slot, {}, {}, {}};
   if (!state.uav.home) state.uav.home = uav.pose;  // home is the pose at creation
   UavState& u = uav_by_id_.emplace(uav.id, std::move(state)).first->second;
+  if (landing_) take_free_site(u);  // the certificate may assign it another
   uav_order_.push_back(uav.id);
   std::vector<VertexId> owners{v};
   collect_touched(owners);
@@ -132,6 +141,7 @@ ChangeResult Mission::apply_remove_uav(const std::string& id) {
   UavState& u = uav_by_id_.at(id);
   const std::vector<VertexId> orphans = u.plan.stops;
   const std::uint32_t slot = u.slot;
+  if (SiteState* s = landing_ ? site(u.site) : nullptr) s->in_use = false;  // free again
   forest_.remove(u.vertex);
   std::vector<VertexId> owners;
   collect_touched(owners);
@@ -198,10 +208,11 @@ std::vector<MissionRoute> Mission::routes(const std::vector<std::string>& uavs) 
     r.sequence.reserve(u.plan.stops.size());
     for (VertexId v : u.plan.stops)
       r.sequence.push_back(id_of_vertex_[v]);
+    if (landing_) r.end = u.site;
     r.legs.reserve(u.plan.legs.size());
     for (const Leg& l : u.plan.legs) {
-      r.legs.push_back({l.to == kNoVertex ? std::string("home") : id_of_vertex_[l.to], l.word,
-                        l.length, l.arrival_heading});
+      r.legs.push_back(
+          {l.to == kNoVertex ? r.end : id_of_vertex_[l.to], l.word, l.length, l.arrival_heading});
     }
     r.length = u.plan.length;
     out.push_back(std::move(r));
@@ -230,7 +241,10 @@ Length Mission::lower_bound() const {
   Length slack = 0.0;
   for (const auto& [id, u] : uav_by_id_)
     slack += distance(u.uav.pose.point(), u.anchor);
-  const Length forest_bound = std::max(0.0, forest_.weight() - slack);
+  // A landing mission's forest is CF's constrained forest over the same
+  // anchors, the sites in use and the destinations.
+  const Length weight = landing_ ? landing_forest_.weight() : forest_.weight();
+  const Length forest_bound = std::max(0.0, weight - slack);
   // A Held–Karp bound is kept only for the version it was computed on:
   // any later change (a removal, a move) could make it invalid.
   return tight_version_ == state_version_ ? std::max(forest_bound, tight_bound_) : forest_bound;
@@ -263,6 +277,13 @@ Problem Mission::problem() const {
   std::sort(ds.begin(), ds.end());
   for (const auto& [v, d] : ds)
     p.destinations.push_back(*d);
+  for (const SiteState& s : sites_) {
+    if (s.in_use) p.terminals.push_back(s.site);  // one per UAV, as solve's cf takes them
+  }
+  if (landing_) {
+    for (Uav& u : p.uavs)
+      u.home.reset();  // a landing mission's routes end at the sites
+  }
   return p;
 }
 

@@ -29,6 +29,7 @@
 #include "core/problem.hpp"
 #include "incremental/commands.hpp"
 #include "incremental/forest.hpp"
+#include "incremental/landing.hpp"
 #include "incremental/mva_route.hpp"
 #include "incremental/plan_route.hpp"
 
@@ -46,6 +47,7 @@ struct MissionRoute {
   std::vector<std::string> sequence;
   std::vector<MissionLeg> legs;
   Length length = 0.0;
+  std::string end = "home";  // "home", or the landing site it ends at
 };
 
 /// What determines a mission's certificate, as plain values (what a store
@@ -60,9 +62,15 @@ struct MissionSnapshot {
     Destination destination;
     VertexId vertex;
   };
+  struct TerminalEntry {
+    Terminal terminal;
+    bool in_use = false;  // one of the sites the certificate's UAVs end at
+  };
   std::uint64_t version = 0;
   std::vector<UavEntry> uavs;                  // in insertion order
   std::vector<DestinationEntry> destinations;  // by vertex
+  bool landing = false;                        // a mission with landing sites
+  std::vector<TerminalEntry> terminals;        // in insertion order
 };
 
 struct ChangeResult {
@@ -80,6 +88,11 @@ struct VerifyReport {
   bool destinations_once = false;  // every live destination in exactly one served route
   bool plan_flown_match = false;   // every served leg equals a fresh flight of it
   bool bound_within_cost = false;  // the reported lower bound ≤ the served cost
+  // A mission with landing sites: the weight is CF's constrained forest
+  // (compared as integers with a full solve), the cached fallback routes
+  // are CF's, and the incremental forest passes its certificate.
+  bool landing = false;
+  bool certificate_ok = true;
   Length incremental_weight = 0.0;
   Length rebuilt_weight = 0.0;
   Length served_cost = 0.0;
@@ -126,6 +139,8 @@ class Mission {
   ChangeResult update_uav(const std::string& id, const Pose& pose,
                           const std::vector<std::string>& visited = {});
   ChangeResult set_home(const std::string& id, const Pose& home);
+  ChangeResult add_terminals(const std::vector<Terminal>& terminals);
+  ChangeResult remove_terminals(const std::vector<std::string>& ids);
 
   // The engine's side of each command, for commands already validated
   // (validate() in commands.hpp): they do not check their input again.
@@ -136,6 +151,11 @@ class Mission {
   ChangeResult apply_update_uav(const std::string& id, const Pose& pose,
                                 const std::vector<std::string>& visited);
   ChangeResult apply_set_home(const std::string& id, const Pose& home);
+  // Landing sites (mission_landing.cpp). The first makes this a mission
+  // with landing sites (mission.create with terminals).
+  ChangeResult apply_start_landing(const std::vector<Terminal>& terminals);
+  ChangeResult apply_add_terminals(const std::vector<Terminal>& terminals);
+  ChangeResult apply_remove_terminals(const std::vector<std::string>& ids);
 
   std::uint64_t version() const { return version_; }
   /// The version of the last change of the state (improvements of the plan
@@ -145,6 +165,14 @@ class Mission {
   std::size_t destination_count() const { return dest_by_id_.size(); }
   bool has_uav(const std::string& id) const { return uav_by_id_.count(id) != 0; }
   bool has_destination(const std::string& id) const { return dest_by_id_.count(id) != 0; }
+  /// Landing sites: every UAV's route ends at one, at most one UAV each.
+  bool landing() const { return landing_; }
+  bool has_terminal(const std::string& id) const;
+  bool terminal_in_use(const std::string& id) const;
+  std::size_t terminal_count() const { return sites_.size(); }
+  std::size_t free_terminals() const;
+  /// The certificate's constrained forest (landing missions; empty otherwise).
+  const LandingForest& landing_forest() const { return landing_forest_; }
 
   /// Served routes of the given UAVs (all when empty), in UAV insertion
   /// order. Unknown ids are an Error naming the field `uavs[i]`.
@@ -205,8 +233,14 @@ class Mission {
     VertexId vertex;
     Point anchor;        // where the forest holds it
     std::uint32_t slot;  // a number of its own for the plan's owner table
-    MvaRoute mva;
+    MvaRoute mva;        // the fallback: MVA's route, or CF's for a landing mission
     PlanRoute plan;
+    std::string site;  // a landing mission: the site its routes end at
+  };
+  struct SiteState {
+    Terminal site;
+    std::uint64_t serial = 0;  // its key in the certificate's instances
+    bool in_use = false;
   };
   struct DestState {
     Destination dest;
@@ -233,10 +267,23 @@ class Mission {
 
   // One UAV's routes against the rebuilt forest (mission_verify.cpp): its
   // MVA route flown afresh, its served route flown again, its stops counted.
+  // `fallback`: a landing mission's CF route for it, flown afresh.
   void verify_uav(const UavState& u, const std::vector<Edge>& rebuilt, VerifyReport& r,
-                  std::vector<int>& served) const;
+                  std::vector<int>& served, const MvaRoute* fallback) const;
+  // A landing mission's constrained forest against a full solve.
+  void verify_landing(VerifyReport& r, std::vector<MvaRoute>& fallbacks) const;
   void compact_if_sparse();
   void rebuild_from_scratch();
+
+  // Landing sites (mission_landing.cpp).
+  SiteState* site(const std::string& id);
+  void take_free_site(UavState& u);
+  void add_sites(const std::vector<Terminal>& terminals);
+  // Brings the constrained forest and CF's fallback routes up to date; a
+  // UAV whose site changed re-flies its plan's last leg (reported changed).
+  void landing_refresh(std::vector<std::string>& changed);
+  Problem landing_problem() const;
+  std::vector<MvaRoute> landing_fallbacks() const;
 
   Options options_;
   IncrementalForest forest_;
@@ -251,6 +298,10 @@ class Mission {
   std::uint64_t state_version_ = 0;  // the version of the last change of the state
   std::uint64_t tight_version_ = static_cast<std::uint64_t>(-1);  // the state it bounds
   Length tight_bound_ = 0.0;
+  bool landing_ = false;
+  std::vector<SiteState> sites_;  // insertion order
+  std::uint64_t next_site_serial_ = 0;
+  LandingForest landing_forest_;
 };
 
 }  // namespace uavroute

@@ -39,6 +39,9 @@ MissionSnapshot Mission::snapshot() const {
     s.destinations.push_back({d.dest, d.vertex});
   std::sort(s.destinations.begin(), s.destinations.end(),
             [](const auto& a, const auto& b) { return a.vertex < b.vertex; });
+  s.landing = landing_;
+  for (const SiteState& t : sites_)
+    s.terminals.push_back({t.site, t.in_use});
   return s;
 }
 
@@ -56,6 +59,9 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
     specs.push_back({fresh(d.vertex), d.destination.at, false});
   Mission m(options);
   m.forest_ = IncrementalForest::build(specs);
+  m.landing_ = s.landing;
+  for (const auto& t : s.terminals)
+    m.sites_.push_back({t.terminal, m.next_site_serial_++, t.in_use});
   for (const auto& d : s.destinations) {
     const VertexId v = fresh(d.vertex);
     m.name_vertex(v, d.destination.id);
@@ -66,14 +72,18 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
     m.name_vertex(v, e.uav.id);
     const auto slot = static_cast<std::uint32_t>(m.uav_of_slot_.size());
     m.uav_of_slot_.push_back(e.uav.id);
-    UavState state{e.uav, v, e.anchor, slot, {}, {}};
+    UavState state{e.uav, v, e.anchor, slot, {}, {}, {}};
     if (!state.uav.home) state.uav.home = e.uav.pose;
     m.uav_by_id_.emplace(e.uav.id, std::move(state));
     m.uav_order_.push_back(e.uav.id);
   }
+  if (m.landing_) {
+    std::vector<std::string> changed;
+    m.landing_refresh(changed);  // the constrained forest solved afresh, CF's routes
+  }
   for (const std::string& id : m.uav_order_) {
     UavState& u = m.uav_by_id_.at(id);
-    refresh_mva_route(u.mva, m.forest_, u.vertex, u.uav);
+    if (!m.landing_) refresh_mva_route(u.mva, m.forest_, u.vertex, u.uav);
     m.plan_set(u, PlanRoute{u.mva.sequence, u.mva.legs, u.mva.length});
   }
   m.version_ = s.version;
@@ -127,6 +137,7 @@ void Mission::compact_if_sparse() {
     remap(u.mva.sequence, u.mva.legs);
     remap(u.plan.stops, u.plan.legs);
   }
+  landing_forest_.rekey([&](VertexId v) { return fresh(v); });  // the same instance, new keys
   id_of_vertex_ = std::move(names);
   plan_owner_ = std::move(owners);
 }

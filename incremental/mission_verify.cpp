@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/constrained_forest.hpp"
 #include "core/tour.hpp"
 #include "incremental/mission.hpp"
 
@@ -21,25 +22,44 @@ bool close(Length a, Length b) {
 
 }  // namespace
 
+void Mission::verify_landing(VerifyReport& r, std::vector<MvaRoute>& fallbacks) const {
+  // The constrained forest solved from scratch on the same instance: the
+  // same integer weight (forests of equal weight may differ on ties), and
+  // the incremental one proven optimal by its own dual against every pair.
+  r.landing = true;
+  if (landing_forest_.empty()) return;
+  const ConstrainedForest& mine = landing_forest_.forest();
+  const ConstrainedForest again = landing_forest_.rebuilt();
+  r.incremental_weight = mine.weight;
+  r.rebuilt_weight = again.weight;
+  r.weight_match = mine.units == again.units;
+  r.certificate_ok = check_constrained_forest(landing_forest_.instance().points, mine).ok;
+  fallbacks = landing_fallbacks();
+}
+
 void Mission::verify_uav(const UavState& u, const std::vector<Edge>& rebuilt, VerifyReport& r,
-                         std::vector<int>& served) const {
+                         std::vector<int>& served, const MvaRoute* fallback) const {
   const std::size_t n = forest_.slot_count();
   const std::string& id = u.uav.id;
-  const Tour order = tree_preorder(n, rebuilt, u.vertex);
   MvaRoute fresh;
-  Pose pose = u.uav.pose;
-  for (std::size_t i = 1; i < order.size(); ++i) {
-    fresh.sequence.push_back(order[i]);
-    fresh.legs.push_back(fly_free(pose, forest_.position(order[i]), u.uav.turn_radius, order[i]));
-    if (forest_.owner(order[i]) != u.vertex) r.allocation_match = false;
+  if (fallback) {
+    fresh = *fallback;  // CF's route on the certified forest, flown afresh
+  } else {
+    const Tour order = tree_preorder(n, rebuilt, u.vertex);
+    Pose pose = u.uav.pose;
+    for (std::size_t i = 1; i < order.size(); ++i) {
+      fresh.sequence.push_back(order[i]);
+      fresh.legs.push_back(fly_free(pose, forest_.position(order[i]), u.uav.turn_radius, order[i]));
+      if (forest_.owner(order[i]) != u.vertex) r.allocation_match = false;
+    }
+    fresh.legs.push_back(fly_free(pose, u.uav.home_pose().point(), u.uav.turn_radius, kNoVertex));
+    for (const Leg& l : fresh.legs)
+      fresh.length += l.length;
   }
-  fresh.legs.push_back(fly_free(pose, u.uav.home_pose().point(), u.uav.turn_radius, kNoVertex));
-  for (const Leg& l : fresh.legs)
-    fresh.length += l.length;
   r.mva_cost += fresh.length;
   if (fresh.sequence != u.mva.sequence || !close(u.mva.length, fresh.length)) {
     r.mva_cache_match = false;
-    r.detail += "cached MVA route of " + id + " differs from a fresh one; ";
+    r.detail += "cached fallback route of " + id + " differs from a fresh one; ";
   }
   // The served route, flown again from its order and headings.
   PlanRoute again{u.plan.stops, {}, 0.0};
@@ -77,15 +97,18 @@ VerifyReport Mission::verify() {
   r.edges_match = rebuilt.size() == mine.edges.size();
   for (std::size_t i = 0; r.edges_match && i < rebuilt.size(); ++i)
     r.edges_match = rebuilt[i].u == mine.edges[i].u && rebuilt[i].v == mine.edges[i].v;
-  r.weight_match = close(r.incremental_weight, r.rebuilt_weight);
+  r.weight_match = close(r.incremental_weight, r.rebuilt_weight);  // landing: CF's, below
   // MVA's routes on the rebuilt forest, compared both ways with the cached
   // ones: the same sequence, the same length.
   r.allocation_match = true;
   r.mva_cache_match = true;
   r.plan_flown_match = true;
   std::vector<int> served(n, 0);
-  for (const std::string& id : uav_order_) {
-    verify_uav(uav_by_id_.at(id), rebuilt, r, served);
+  std::vector<MvaRoute> fallbacks;
+  if (landing_) verify_landing(r, fallbacks);
+  for (std::size_t i = 0; i < uav_order_.size(); ++i) {
+    verify_uav(uav_by_id_.at(uav_order_[i]), rebuilt, r, served,
+               landing_ && !landing_forest_.empty() ? &fallbacks[i] : nullptr);
   }
   r.rebuild_ms = ms_since(t0);
   r.served_within_mva = r.served_cost <= r.mva_cost + 1e-9 * std::max(1.0, r.mva_cost);
@@ -98,7 +121,8 @@ VerifyReport Mission::verify() {
   r.destinations_once = r.destinations_once && total_served == dest_by_id_.size();
   r.bound_within_cost = lower_bound() <= r.served_cost + 1e-9 * std::max(1.0, r.served_cost);
   r.ok = r.edges_match && r.weight_match && r.allocation_match && r.mva_cache_match &&
-         r.plan_flown_match && r.served_within_mva && r.destinations_once && r.bound_within_cost;
+         r.plan_flown_match && r.served_within_mva && r.destinations_once && r.bound_within_cost &&
+         r.certificate_ok;
   if (!r.ok) {
     r.detail += std::string(r.edges_match ? "" : "edges differ; ") +
                 (r.weight_match ? "" : "weights differ; ") +
@@ -107,7 +131,8 @@ VerifyReport Mission::verify() {
                 (r.plan_flown_match ? "" : "served legs differ from their flight; ") +
                 (r.served_within_mva ? "" : "served cost above MVA; ") +
                 (r.destinations_once ? "" : "a destination is not in exactly one route; ") +
-                (r.bound_within_cost ? "" : "lower bound above the served cost; ");
+                (r.bound_within_cost ? "" : "lower bound above the served cost; ") +
+                (r.certificate_ok ? "" : "the constrained forest fails its certificate; ");
     rebuild_from_scratch();
     r.replaced = true;
   }

@@ -102,6 +102,11 @@ json Service::call(std::string_view method, const json& raw_params,
         [](Service& s, const json& p, const auto& c) { return s.change(p, c, "uavs.update"); });
     set(Method::uavs_set_home,
         [](Service& s, const json& p, const auto& c) { return s.change(p, c, "uavs.set_home"); });
+    set(Method::terminals_add,
+        [](Service& s, const json& p, const auto& c) { return s.change(p, c, "terminals.add"); });
+    set(Method::terminals_remove, [](Service& s, const json& p, const auto& c) {
+      return s.change(p, c, "terminals.remove");
+    });
     set(Method::server_stats,
         [](Service& s, const json& p, const auto& c) { return s.stats(p, c); });
     set(Method::mission_map,

@@ -1,5 +1,5 @@
-// The commands that change a mission: `add`, `remove` and `uav add|remove|
-// update|set-home`. Each prints the new version and the UAVs whose routes
+// The commands that change a mission: `add`, `remove`, `uav add|remove|
+// update|set-home` and `terminal add|remove`. Each prints the new version and the UAVs whose routes
 // changed.
 #include <charconv>
 #include <cmath>
@@ -37,19 +37,53 @@ struct AddOptions {
   std::vector<std::string> words;  // ID X Y, repeated
 };
 
+// Points as ID X Y triples: destinations, landing sites.
+json points_of(const std::vector<std::string>& words, const char* what) {
+  if (words.size() % 3 != 0) {
+    throw InputError(what, std::string(what) + "s come as ID X Y; got " +
+                               std::to_string(words.size()) + " words");
+  }
+  json out = json::array();
+  for (std::size_t i = 0; i < words.size(); i += 3) {
+    const std::string& id = words[i];
+    out.push_back({{"id", id},
+                   {"x", parse_number(words[i + 1], id + ".x")},
+                   {"y", parse_number(words[i + 2], id + ".y")}});
+  }
+  return out;
+}
+
 int add_destinations(const Context& ctx, const AddOptions& o) {
-  if (o.words.size() % 3 != 0) {
-    throw InputError("DESTINATION", "destinations come as ID X Y; got " +
-                                        std::to_string(o.words.size()) + " words");
-  }
-  json dests = json::array();
-  for (std::size_t i = 0; i < o.words.size(); i += 3) {
-    const std::string& id = o.words[i];
-    dests.push_back({{"id", id},
-                     {"x", parse_number(o.words[i + 1], id + ".x")},
-                     {"y", parse_number(o.words[i + 2], id + ".y")}});
-  }
-  return send_change(ctx, "destinations.add", {{"mission", o.mission}, {"destinations", dests}});
+  return send_change(ctx, "destinations.add",
+                     {{"mission", o.mission}, {"destinations", points_of(o.words, "DESTINATION")}});
+}
+
+void add_terminal_commands(CLI::App& app, Context& ctx) {
+  CLI::App* terminal = app.add_subcommand(
+      "terminal", "landing sites of a mission created with terminals: add, remove");
+  terminal->require_subcommand(1);
+  add_online_footer(terminal);
+  auto a = std::make_shared<AddOptions>();
+  CLI::App* add = terminal->add_subcommand(
+      "add",
+      "add free landing sites (terminals.add)\n\nExample: uavroute terminal add ferry pad4 0 300");
+  add->add_option("MISSION", a->mission, "the mission")->required();
+  add->add_option("TERMINAL", a->words, "ID X Y (metres), repeated")
+      ->type_name("ID X Y")
+      ->required();
+  on_run(add, ctx, [&ctx, a] {
+    return send_change(ctx, "terminals.add",
+                       {{"mission", a->mission}, {"terminals", points_of(a->words, "TERMINAL")}});
+  });
+  auto r = std::make_shared<AddOptions>();
+  CLI::App* remove = terminal->add_subcommand(
+      "remove",
+      "remove landing sites; one in use hands over to the nearest free one (terminals.remove)");
+  remove->add_option("MISSION", r->mission, "the mission")->required();
+  remove->add_option("ID", r->words, "the sites")->type_name("ID")->required();
+  on_run(remove, ctx, [&ctx, r] {
+    return send_change(ctx, "terminals.remove", {{"mission", r->mission}, {"ids", r->words}});
+  });
 }
 
 // The pose every `uav` subcommand but remove takes: X Y HEADING.
@@ -179,6 +213,7 @@ void add_change_commands(CLI::App& app, Context& ctx) {
   add_uav_remove(uav, ctx);
   add_uav_update(uav, ctx);
   add_uav_set_home(uav, ctx);
+  add_terminal_commands(app, ctx);
 }
 
 }  // namespace uavroute::cli

@@ -26,6 +26,8 @@ constexpr std::array<MethodInfo, kMethodCount> kMethods = {{
     {"server.stats", Method::server_stats, MethodKind::server},
     {"session.auth", Method::session_auth, MethodKind::session},
     {"mission.map", Method::mission_map, MethodKind::query},
+    {"terminals.add", Method::terminals_add, MethodKind::change},
+    {"terminals.remove", Method::terminals_remove, MethodKind::change},
 }};
 
 }  // namespace

@@ -32,6 +32,8 @@ enum class Method : std::uint8_t {
   server_stats,
   session_auth,
   mission_map,
+  terminals_add,
+  terminals_remove,
 };
 
 enum class MethodKind : std::uint8_t {
@@ -47,7 +49,7 @@ struct MethodInfo {
   MethodKind kind;
 };
 
-inline constexpr std::size_t kMethodCount = 17;
+inline constexpr std::size_t kMethodCount = 19;
 std::span<const MethodInfo> methods();
 const MethodInfo* find_method(std::string_view name);
 std::string_view method_name(Method m);

@@ -24,13 +24,33 @@ std::vector<Destination> destinations_from_json(const json& params, const char* 
   return out;
 }
 
+// Landing sites have a destination's shape: {id, x, y}.
+std::vector<Terminal> terminals_from_json(const json& params, bool required) {
+  const json& a = read_array(params, "", "terminals", required);
+  std::vector<Terminal> out;
+  out.reserve(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Destination d = destination_from_json(a[i], index_path("terminals", i));
+    out.push_back({d.id, d.at});
+  }
+  return out;
+}
+
+json terminals_to_json(const std::vector<Terminal>& ts) {
+  json out = json::array();
+  for (const Terminal& t : ts)
+    out.push_back({{"id", t.id}, {"x", t.at.x}, {"y", t.at.y}});
+  return out;
+}
+
 Command create_from_json(const json& p) {
-  require_object(p, "", {"mission", "uavs", "destinations"});
+  require_object(p, "", {"mission", "uavs", "destinations", "terminals"});
   CreateMission c;
   const json& uavs = read_array(p, "", "uavs");
   for (std::size_t i = 0; i < uavs.size(); ++i)
     c.uavs.push_back(uav_from_json(uavs[i], index_path("uavs", i)));
   c.destinations = destinations_from_json(p, "destinations", false);
+  c.terminals = terminals_from_json(p, false);
   return c;
 }
 
@@ -262,6 +282,14 @@ Command command_from_json(std::string_view method, const json& p) {
     return UpdateUav{read_string(u, "uav", "id"), read_pose(u, "uav", true),
                      read_strings(p, "", "visited", false)};
   }
+  if (method == "terminals.add") {
+    require_object(p, "", {"mission", "terminals"});
+    return AddTerminals{terminals_from_json(p, true)};
+  }
+  if (method == "terminals.remove") {
+    require_object(p, "", {"mission", "ids"});
+    return RemoveTerminals{read_strings(p, "", "ids", true)};
+  }
   if (method == "uavs.set_home") {
     require_object(p, "", {"mission", "id", "home"});
     const json& h = read_object(p, "", "home");
@@ -280,7 +308,9 @@ struct ToJson {
       uavs.push_back(uav_to_json(u));
     for (const Destination& d : c.destinations)
       dests.push_back(destination_to_json(d));
-    return {{"uavs", uavs}, {"destinations", dests}};
+    json out = {{"uavs", uavs}, {"destinations", dests}};
+    if (!c.terminals.empty()) out["terminals"] = terminals_to_json(c.terminals);
+    return out;
   }
   json operator()(const AddDestinations& c) const {
     json dests = json::array();
@@ -297,6 +327,10 @@ struct ToJson {
     return {{"uav", u}, {"visited", c.visited}};
   }
   json operator()(const SetHome& c) const { return {{"id", c.id}, {"home", pose_to_json(c.home)}}; }
+  json operator()(const AddTerminals& c) const {
+    return {{"terminals", terminals_to_json(c.terminals)}};
+  }
+  json operator()(const RemoveTerminals& c) const { return {{"ids", c.ids}}; }
 };
 
 }  // namespace
@@ -315,7 +349,7 @@ json route_to_json(const MissionRoute& r) {
   }
   return {{"uav", r.uav},
           {"sequence", r.sequence},
-          {"end", "home"},
+          {"end", r.end},
           {"length", r.length},
           {"legs", legs}};
 }
@@ -336,6 +370,8 @@ json verify_to_json(const VerifyReport& r) {
           {"served_within_mva", r.served_within_mva},
           {"destinations_once", r.destinations_once},
           {"bound_within_cost", r.bound_within_cost},
+          {"landing", r.landing},
+          {"certificate_ok", r.certificate_ok},
           {"incremental_weight", r.incremental_weight},
           {"rebuilt_weight", r.rebuilt_weight},
           {"served_cost", r.served_cost},

@@ -16,6 +16,9 @@ enum Tag : std::uint8_t {
   kRemoveUav = 5,
   kUpdateUav = 6,
   kSetHome = 7,
+  kAddTerminals = 8,
+  kRemoveTerminals = 9,
+  kCreateLanding = 10,  // mission.create with landing sites: kCreate's body, then the sites
   kSnapshot = 100,
 };
 
@@ -54,6 +57,11 @@ class Writer {
     u32(static_cast<std::uint32_t>(v.size()));
     for (const auto& d : v)
       str(d.id), point(d.at);
+  }
+  void terminals(const std::vector<Terminal>& v) {
+    u32(static_cast<std::uint32_t>(v.size()));
+    for (const auto& t : v)
+      str(t.id), point(t.at);
   }
 };
 
@@ -116,6 +124,13 @@ class Reader {
       d.id = str(), d.at = point();
     return v;
   }
+  std::vector<Terminal> terminals() {
+    std::vector<Terminal> v(count(20));
+    for (auto& t : v)
+      t.id = str(), t.at = point();
+    return v;
+  }
+  bool done() const { return at_ == b_.size(); }
   void end() const {
     if (at_ != b_.size()) fail("trailing bytes");
   }
@@ -132,11 +147,12 @@ class Reader {
 struct Encode {
   Writer& w;
   void operator()(const CreateMission& c) const {
-    w.u8(kCreate);
+    w.u8(c.terminals.empty() ? kCreate : kCreateLanding);
     w.u32(static_cast<std::uint32_t>(c.uavs.size()));
     for (const Uav& u : c.uavs)
       w.uav(u);
     w.destinations(c.destinations);
+    if (!c.terminals.empty()) w.terminals(c.terminals);
   }
   void operator()(const AddDestinations& c) const {
     w.u8(kAddDestinations), w.destinations(c.destinations);
@@ -150,6 +166,8 @@ struct Encode {
     w.u8(kUpdateUav), w.str(c.id), w.pose(c.pose), w.strings(c.visited);
   }
   void operator()(const SetHome& c) const { w.u8(kSetHome), w.str(c.id), w.pose(c.home); }
+  void operator()(const AddTerminals& c) const { w.u8(kAddTerminals), w.terminals(c.terminals); }
+  void operator()(const RemoveTerminals& c) const { w.u8(kRemoveTerminals), w.strings(c.ids); }
 };
 
 void check_format(Reader& r) {
@@ -170,16 +188,28 @@ Command decode_command(const Bytes& body) {
   Reader r(body);
   check_format(r);
   Command out;
-  switch (r.u8()) {
-    case kCreate: {
+  const std::uint8_t tag = r.u8();
+  switch (tag) {
+    case kCreate:
+    case kCreateLanding: {
       CreateMission c;
       c.uavs.resize(r.count(37));
       for (auto& u : c.uavs)
         u = r.uav();
       c.destinations = r.destinations();
+      if (tag == kCreateLanding) {
+        c.terminals = r.terminals();
+        if (c.terminals.empty()) Reader::fail("a landing mission without sites");
+      }
       out = std::move(c);
       break;
     }
+    case kAddTerminals:
+      out = AddTerminals{r.terminals()};
+      break;
+    case kRemoveTerminals:
+      out = RemoveTerminals{r.strings()};
+      break;
     case kAddDestinations:
       out = AddDestinations{r.destinations()};
       break;
@@ -231,6 +261,16 @@ Bytes encode_snapshot(const MissionSnapshot& s) {
     w.point(d.destination.at);
     w.u64(d.vertex);
   }
+  if (s.landing) {
+    // Landing sites after the rest (a snapshot without them ends above).
+    w.u8(1);
+    w.u32(static_cast<std::uint32_t>(s.terminals.size()));
+    for (const auto& t : s.terminals) {
+      w.str(t.terminal.id);
+      w.point(t.terminal.at);
+      w.u8(t.in_use ? 1 : 0);
+    }
+  }
   return std::move(w.out);
 }
 
@@ -251,6 +291,18 @@ MissionSnapshot decode_snapshot(const Bytes& body) {
     d.destination.id = r.str();
     d.destination.at = r.point();
     d.vertex = r.u64();
+  }
+  if (!r.done()) {
+    if (r.u8() != 1) Reader::fail("bad landing flag");
+    s.landing = true;
+    s.terminals.resize(r.count(21));
+    for (auto& t : s.terminals) {
+      t.terminal.id = r.str();
+      t.terminal.at = r.point();
+      const std::uint8_t in_use = r.u8();
+      if (in_use > 1) Reader::fail("bad in-use flag");
+      t.in_use = in_use == 1;
+    }
   }
   r.end();
   return s;

@@ -55,7 +55,12 @@ std::map<std::string, json> restart(const std::string& dir,
 
 TEST_CASE("store: every command and a snapshot survive the record format", "[server][store]") {
   const std::vector<Command> commands = {
-      CreateMission{{{"u", {1.5, -2.25, 0.1}, 30.0, 0.0, Pose{4, 5, 6}}}, {{"d", {7, 8}}}},
+      CreateMission{{{"u", {1.5, -2.25, 0.1}, 30.0, 0.0, Pose{4, 5, 6}}}, {{"d", {7, 8}}}, {}},
+      CreateMission{{{"u", {1.5, -2.25, 0.1}, 30.0, 0.0, std::nullopt}},
+                    {{"d", {7, 8}}},
+                    {{"t1", {3, 4}}, {"t2", {-5, 6}}}},
+      AddTerminals{{{"t3", {1e7, 0}}}},
+      RemoveTerminals{{"t1", "t3"}},
       AddDestinations{{{"x", {1e7, -1e7}}, {"ü", {0.1, 0.2}}}},
       RemoveDestinations{{"x", "y"}},
       AddUav{{"v", {9, 10, -3.0}, 0.0, 0.0, std::nullopt}},
@@ -78,6 +83,19 @@ TEST_CASE("store: every command and a snapshot survive the record format", "[ser
   m.add_destinations({{"a", {5, 5}}, {"b", {50, -5}}});
   const MissionSnapshot s = m.snapshot();
   CHECK(encode_snapshot(decode_snapshot(encode_snapshot(s))) == encode_snapshot(s));
+  // A mission with landing sites: the sites and which are in use survive.
+  Mission landing;
+  CreateMission c{{{"u", {0, 0, 0}, 10.0, 0.0, std::nullopt}},
+                  {{"a", {5, 5}}},
+                  {{"t1", {9, 9}}, {"t2", {-9, 9}}}};
+  landing.apply(c);
+  const MissionSnapshot ls = landing.snapshot();
+  const MissionSnapshot back = decode_snapshot(encode_snapshot(ls));
+  CHECK(back.landing);
+  REQUIRE(back.terminals.size() == 2);
+  CHECK(back.terminals[0].in_use);
+  CHECK_FALSE(back.terminals[1].in_use);
+  CHECK(encode_snapshot(back) == encode_snapshot(ls));
   // A body with a huge count is refused before anything is allocated.
   Bytes bomb = {kRecordFormat, 2, 0xff, 0xff, 0xff, 0xff};
   CHECK_THROWS_AS(decode_command(bomb), DecodeError);

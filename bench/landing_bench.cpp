@@ -1,0 +1,117 @@
+// A live mission with landing sites: the per-change latency of the
+// incremental certificate (constrained_forest_repair inside Mission, with
+// CF's fallback routes and the plan's repair) against a full CF solve of
+// the same state, measured in the same run.
+//   build/bin/landing_bench [--destinations N] [--uavs M] [--changes C] [--repeat R]
+// Defaults: 1,000 destinations, 10 UAVs and 10 landing sites uniform in a
+// square of side 100·√N m; C = 60 changes, alternately a destination added
+// and one removed. Each run (R, default 3, one seed each) prints the median
+// and min–max of the per-change wall time, the median of a full solve
+// (constrained_forest from scratch on the state after every 10th change),
+// their ratio, and how many repairs kept the repaired forest.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/constrained_forest.hpp"
+#include "incremental/mission.hpp"
+
+namespace {
+
+using namespace uavroute;
+using Clock = std::chrono::steady_clock;
+
+double ms(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct Run {
+  double change_median, change_min, change_max, full_median;
+  bool verified;
+};
+
+Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  const double side = 100.0 * std::sqrt(static_cast<double>(n));
+  std::uniform_real_distribution<double> u(0.0, side);
+  CreateMission c;
+  for (std::size_t i = 0; i < m; ++i) {
+    Uav v;
+    v.id = "u" + std::to_string(i);
+    v.pose = {u(rng), u(rng), 0.0};
+    v.turn_radius = 20.0;
+    c.uavs.push_back(v);
+    c.terminals.push_back({"t" + std::to_string(i), {u(rng), u(rng)}});
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    c.destinations.push_back({"d" + std::to_string(i), {u(rng), u(rng)}});
+  Mission mission;
+  mission.apply(c);
+  std::vector<double> per_change, full;
+  std::size_t next = n;
+  for (std::size_t k = 0; k < changes; ++k) {
+    const auto t0 = Clock::now();
+    if (k % 2 == 0) {
+      mission.add_destinations({{"d" + std::to_string(next++), {u(rng), u(rng)}}});
+    } else {
+      const std::size_t victim = static_cast<std::size_t>(rng() % next);
+      const std::string id = "d" + std::to_string(victim);
+      mission.remove_destinations(
+          {mission.has_destination(id) ? id : "d" + std::to_string(next - 1)});
+    }
+    per_change.push_back(ms(t0));
+    if (k % 10 == 9) {
+      const auto t1 = Clock::now();
+      const ConstrainedForest f = constrained_forest(mission.landing_forest().instance().points);
+      full.push_back(ms(t1));
+      if (f.units != mission.landing_forest().forest().units) std::abort();  // not the optimum
+    }
+  }
+  const VerifyReport r = mission.verify();
+  return {median(per_change), *std::min_element(per_change.begin(), per_change.end()),
+          *std::max_element(per_change.begin(), per_change.end()), median(full), r.ok};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::size_t n = 1000, m = 10, changes = 60, repeat = 3;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    const auto v = static_cast<std::size_t>(std::strtoull(argv[i + 1], nullptr, 10));
+    if (a == "--destinations")
+      n = v;
+    else if (a == "--uavs")
+      m = v;
+    else if (a == "--changes")
+      changes = v;
+    else if (a == "--repeat")
+      repeat = v;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  std::printf(
+      "live mission with landing sites: %zu destinations, %zu UAVs, %zu sites, %zu changes\n", n, m,
+      m, changes);
+  std::printf("%-4s %12s %18s %12s %8s %s\n", "run", "change ms", "min-max", "full CF ms", "ratio",
+              "verify");
+  for (std::size_t r = 0; r < repeat; ++r) {
+    const Run x = run(n, m, changes, static_cast<unsigned>(16 + r));
+    std::printf("%-4zu %12.2f %8.2f-%-9.2f %12.2f %7.1fx %s\n", r + 1, x.change_median,
+                x.change_min, x.change_max, x.full_median, x.full_median / x.change_median,
+                x.verified ? "ok" : "FAILED");
+  }
+  return 0;
+}

@@ -1,0 +1,71 @@
+// The certificate of a mission with landing sites: algorithm CF's
+// constrained forest over the UAVs (where the forest holds them, their
+// anchors), the landing sites in use and the destinations, kept up to date
+// change by change with core's constrained_forest_repair (the previous
+// forest and its dual as a warm start, certified against every pair of
+// points, solved again when the certificate fails), and CF's routes on it
+// (each tree doubled minus its depot–terminal path, shortcut, flown with
+// free headings from the UAV's latest pose to its tree's landing site):
+// the fallback the served plan never exceeds.
+//
+// Each point carries a key that outlives renumberings of the instance —
+// the forest vertex of a UAV or a destination, the serial of a site — so a
+// new instance maps its points to the previous one's (same key, same kind,
+// same place) for the warm start. A UAV that re-anchors is a new vertex,
+// hence a new point: the repair treats it as moved.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/constrained_forest.hpp"
+#include "core/problem.hpp"
+#include "core/types.hpp"
+
+namespace uavroute {
+
+/// One instance of the constrained forest: depots are UAVs (in the
+/// mission's UAV order), terminals the sites in use, destinations by
+/// ascending vertex. Keys parallel the points.
+struct LandingInstance {
+  std::vector<VertexId> depot_keys;          // the UAVs' forest vertices
+  std::vector<std::uint64_t> terminal_keys;  // the sites' serials
+  std::vector<VertexId> destination_keys;    // the destinations' forest vertices
+  CfPoints points;
+  bool operator==(const LandingInstance& o) const;
+};
+
+class LandingForest {
+ public:
+  /// Brings the forest to `next`: nothing when it is the instance already
+  /// held, a warm-started repair when there is one, a solve otherwise.
+  /// An instance with no depot has no forest (weight 0).
+  void update(LandingInstance next, CfStats* stats = nullptr);
+  /// Solves `instance()` from scratch (what verify compares against).
+  ConstrainedForest rebuilt() const;
+  /// The mission renumbered its vertices (monotonically): the keys follow.
+  void rekey(const std::function<VertexId(VertexId)>& fresh);
+  /// Replaces the held forest (verify's rebuilt one).
+  void replace(ConstrainedForest forest) { forest_ = std::move(forest); }
+
+  const LandingInstance& instance() const { return instance_; }
+  const ConstrainedForest& forest() const { return forest_; }
+  bool empty() const { return instance_.points.depots.empty(); }
+  /// Per depot (UAV i of the instance): the key of its tree's site.
+  std::uint64_t terminal_key(std::size_t depot) const;
+  /// The certified lower bound: the forest's Euclidean weight.
+  Length weight() const { return empty() ? 0.0 : forest_.weight; }
+
+ private:
+  LandingInstance instance_;
+  ConstrainedForest forest_;
+};
+
+/// CF's routes on the forest of `instance`, flown from the UAVs of
+/// `problem` (the instance's depots in order, at their latest poses; its
+/// destinations and terminals parallel the instance's). Sequences and legs
+/// carry destination indices of the instance.
+std::vector<Route> landing_routes(const Problem& problem, const ConstrainedForest& forest);
+
+}  // namespace uavroute
