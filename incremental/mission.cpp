@@ -277,12 +277,10 @@ Problem Mission::problem() const {
   std::sort(ds.begin(), ds.end());
   for (const auto& [v, d] : ds)
     p.destinations.push_back(*d);
+  // A landing mission: the sites in use, one per UAV as solve's cf takes
+  // them; each UAV's home is the site its route ends at now.
   for (const SiteState& s : sites_) {
-    if (s.in_use) p.terminals.push_back(s.site);  // one per UAV, as solve's cf takes them
-  }
-  if (landing_) {
-    for (Uav& u : p.uavs)
-      u.home.reset();  // a landing mission's routes end at the sites
+    if (s.in_use) p.terminals.push_back(s.site);
   }
   return p;
 }

@@ -187,6 +187,8 @@ class Mission {
   /// live, plus a constant, however long the mission runs.
   std::size_t vertex_slots() const { return forest_.slot_count(); }
   /// The current problem (UAV poses and homes, destinations), e.g. to solve.
+  /// With landing sites: the sites in use as terminals, and each UAV's home
+  /// is the site its route ends at now.
   Problem problem() const;
 
   VerifyReport verify();

@@ -99,6 +99,8 @@ if(TARGET uavroute-bench)
 endif()
 add_test(NAME cli.online COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/online_cli_test.sh
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/demo.jsonl)
+add_test(NAME cli.landing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/landing_cli_test.sh
+  $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/landing.jsonl)
 add_test(NAME cli.auth COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/auth_cli_test.sh
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> $<TARGET_FILE:make_test_certificate>)
 find_program(UAVROUTE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
