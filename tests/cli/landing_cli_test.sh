@@ -26,16 +26,17 @@ run replay "$scenario" --mission landing --speed 0; want_rc 0 "replay"
 has "$lines/$lines changes applied" "$work/out"; has "^verify: ok" "$work/out"
 # Every route ends at a site: the table has an end column, never home.
 run routes landing --json; want_rc 0 "routes"
-has '"end":"pad-' "$work/out"
-if grep -q '"end":"home"' "$work/out"; then fail "a route ends at home: $(cat "$work/out")"; fi
+has '"end": *"pad-' "$work/out"
+if grep -q '"end": *"home"' "$work/out"; then fail "a route ends at home: $(cat "$work/out")"; fi
 run terminal add landing pad-z 10 10; want_rc 0 "terminal add"; has "^version [0-9]*" "$work/out"
 run terminal add landing heron 10 10; want_rc 1 "terminal add, id of a UAV"
 has "terminals\[0\].id" "$work/err"
-# Four UAVs, five sites: one free. Two sites in use cannot both go.
-in_use=$(grep -o '"end":"[^"]*"' <(timeout 60 "$uavroute" routes landing --json) | sed 's/.*:"//; s/"//' | sort -u)
+# Four UAVs, six sites (pad-z included): two free. Three sites in use
+# cannot all go: the third finds no free site.
+in_use=$(grep -o '"end": *"[^"]*"' <(timeout 60 "$uavroute" routes landing --json) | sed 's/.*: *"//; s/"//' | sort -u)
 set -- $in_use
-run terminal remove landing "$1" "$2"; want_rc 1 "terminal remove, none free"
-has "ids\[1\]" "$work/err"; has "no other site is free" "$work/err"
+run terminal remove landing "$1" "$2" "$3"; want_rc 1 "terminal remove, none free"
+has "ids\[2\]" "$work/err"; has "no other site is free" "$work/err"
 run terminal remove landing "$1"; want_rc 0 "terminal remove, one in use"
 run verify landing; want_rc 0 "verify"; has "^verify: ok" "$work/out"
 run uav set-home landing heron 0 0; want_rc 1 "set-home on a landing mission"; has "home" "$work/err"
@@ -50,6 +51,6 @@ done
 want_rc 0 "routes after restart"
 after=$(grep -o '"lower_bound":[^,]*' "$work/out")
 [ "$before" = "$after" ] || fail "the bound changed across a restart: $before, then $after"
-has '"end":"pad-' "$work/out"
+has '"end": *"pad-' "$work/out"
 run verify landing; want_rc 0 "verify after restart"; has "^verify: ok" "$work/out"
 echo "landing cli: all passed"
