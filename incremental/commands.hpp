@@ -23,15 +23,18 @@ class Mission;
 struct ChangeResult;
 
 /// mission.create: the mission's first UAVs and destinations, what its
-/// plan minimises, and for a mission given in WGS84 the origin of its plane
-/// (positions here are always the plane's; the origin is kept so that
-/// answers go back in the frame the mission was created in, also after a
-/// restart).
+/// plan minimises, its landing sites (with any, every UAV's route ends at
+/// one: at most one UAV each, as many sites as UAVs at least, and the
+/// mission stays one with landing sites), and for a mission given in WGS84
+/// the origin of its plane (positions here are always the plane's; the
+/// origin is kept so that answers go back in the frame the mission was
+/// created in, also after a restart).
 struct CreateMission {
   std::vector<Uav> uavs;
   std::vector<Destination> destinations;
   ObjectiveKind objective = ObjectiveKind::total;
   std::optional<LatLon> origin = std::nullopt;
+  std::vector<Terminal> terminals = {};
 };
 /// destinations.add
 struct AddDestinations {
@@ -68,9 +71,18 @@ struct SetHome {
 struct SetObjective {
   ObjectiveKind objective = ObjectiveKind::total;
 };
+/// terminals.add: landing sites, free until a UAV needs one.
+struct AddTerminals {
+  std::vector<Terminal> terminals;
+};
+/// terminals.remove: a free site goes; a site in use is replaced by the
+/// free site nearest to it (none free: infeasible, nothing changed).
+struct RemoveTerminals {
+  std::vector<std::string> ids;
+};
 
 using Command = std::variant<CreateMission, AddDestinations, RemoveDestinations, AddUav, RemoveUav,
-                             UpdateUav, SetHome, SetObjective>;
+                             UpdateUav, SetHome, SetObjective, AddTerminals, RemoveTerminals>;
 
 /// The wire method of a command ("destinations.add", ...).
 std::string_view command_method(const Command& command);

@@ -41,6 +41,9 @@ MissionSnapshot Mission::snapshot() const {
     s.destinations.push_back({d.dest, d.vertex});
   std::sort(s.destinations.begin(), s.destinations.end(),
             [](const auto& a, const auto& b) { return a.vertex < b.vertex; });
+  s.landing = landing_;
+  for (const SiteState& t : sites_)
+    s.terminals.push_back({t.site, t.in_use});
   return s;
 }
 
@@ -59,6 +62,9 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
   Mission m(options);
   m.objective_ = s.objective;
   m.forest_ = IncrementalForest::build(specs);
+  m.landing_ = s.landing;
+  for (const auto& t : s.terminals)
+    m.sites_.push_back({t.terminal, m.next_site_serial_++, t.in_use});
   for (const auto& d : s.destinations) {
     const VertexId v = fresh(d.vertex);
     m.name_vertex(v, d.destination.id);
@@ -69,15 +75,19 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
     m.name_vertex(v, e.uav.id);
     const auto slot = static_cast<std::uint32_t>(m.uav_of_slot_.size());
     m.uav_of_slot_.push_back(e.uav.id);
-    UavState state{e.uav, v, e.anchor, slot, {}, {}};
+    UavState state{e.uav, v, e.anchor, slot, {}, {}, {}};
     if (!state.uav.home) state.uav.home = e.uav.pose;
     m.track_range(Uav{}, e.uav);
     m.uav_by_id_.emplace(e.uav.id, std::move(state));
     m.uav_order_.push_back(e.uav.id);
   }
+  if (m.landing_) {
+    std::vector<std::string> changed;
+    m.landing_refresh(changed);  // the constrained forest solved afresh, CF's routes
+  }
   for (const std::string& id : m.uav_order_) {
     UavState& u = m.uav_by_id_.at(id);
-    refresh_mva_route(u.mva, m.forest_, u.vertex, u.uav);
+    if (!m.landing_) refresh_mva_route(u.mva, m.forest_, u.vertex, u.uav);
     m.plan_set(u, PlanRoute{u.mva.sequence, u.mva.legs, u.mva.length});
   }
   // MVA's routes know neither ranges nor makespan: a constrained mission's
@@ -144,6 +154,7 @@ void Mission::compact_if_sparse() {
   for (VertexId v : unassigned_)
     unassigned.insert(fresh(v));
   unassigned_ = std::move(unassigned);
+  landing_forest_.rekey([&](VertexId v) { return fresh(v); });  // the same instance, new keys
   id_of_vertex_ = std::move(names);
   plan_owner_ = std::move(owners);
 }

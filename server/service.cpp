@@ -105,6 +105,11 @@ json Service::call(std::string_view method, const json& raw_params,
     set(Method::mission_set_objective, [](Service& s, const json& p, const auto& c) {
       return s.change(p, c, "mission.set_objective");
     });
+    set(Method::terminals_add,
+        [](Service& s, const json& p, const auto& c) { return s.change(p, c, "terminals.add"); });
+    set(Method::terminals_remove, [](Service& s, const json& p, const auto& c) {
+      return s.change(p, c, "terminals.remove");
+    });
     set(Method::server_stats,
         [](Service& s, const json& p, const auto& c) { return s.stats(p, c); });
     set(Method::mission_map,

@@ -41,6 +41,7 @@ add_executable(uavroute_tests
   core/geo_frame_test.cpp
   core/leg_geometry_test.cpp
   incremental/forest_test.cpp
+  incremental/landing_test.cpp
   incremental/mission_test.cpp
   incremental/mission_fleet_test.cpp
   incremental/plan_test.cpp
@@ -103,6 +104,8 @@ add_test(NAME cli.online COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/online_cli
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/demo.jsonl)
 add_test(NAME cli.geo_demo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/geo_demo_test.sh
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/zurich.jsonl)
+add_test(NAME cli.landing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/landing_cli_test.sh
+  $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/landing.jsonl)
 add_test(NAME cli.auth COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/auth_cli_test.sh
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> $<TARGET_FILE:make_test_certificate>)
 find_program(UAVROUTE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

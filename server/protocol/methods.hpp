@@ -33,6 +33,8 @@ enum class Method : std::uint8_t {
   server_stats,
   session_auth,
   mission_map,
+  terminals_add,
+  terminals_remove,
 };
 
 enum class MethodKind : std::uint8_t {
@@ -48,7 +50,7 @@ struct MethodInfo {
   MethodKind kind;
 };
 
-inline constexpr std::size_t kMethodCount = 18;
+inline constexpr std::size_t kMethodCount = 20;
 std::span<const MethodInfo> methods();
 const MethodInfo* find_method(std::string_view name);
 std::string_view method_name(Method m);

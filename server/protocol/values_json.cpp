@@ -31,8 +31,28 @@ ObjectiveKind objective_from_json(const json& p) {
   return *kind;
 }
 
+// Landing sites have a destination's shape: {id, x, y} (lat, lon in WGS84).
+std::vector<Terminal> terminals_from_json(const json& params, bool required, const Frame& frame) {
+  const json& a = read_array(params, "", "terminals", required);
+  std::vector<Terminal> out;
+  out.reserve(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Destination d = destination_from_json(a[i], index_path("terminals", i), frame);
+    out.push_back({d.id, d.at});
+  }
+  return out;
+}
+
+json terminals_to_json(const std::vector<Terminal>& ts) {
+  json out = json::array();
+  for (const Terminal& t : ts)
+    out.push_back({{"id", t.id}, {"x", t.at.x}, {"y", t.at.y}});
+  return out;
+}
+
 Command create_from_json(const json& p) {
-  require_object(p, "", {"mission", "frame", "origin", "uavs", "destinations", "objective"});
+  require_object(p, "",
+                 {"mission", "frame", "origin", "uavs", "destinations", "objective", "terminals"});
   CreateMission c;
   const json& uavs = read_array(p, "", "uavs");
   const Frame frame = frame_from_json(p, uavs.empty() ? nullptr : &uavs[0]);
@@ -41,6 +61,7 @@ Command create_from_json(const json& p) {
     c.uavs.push_back(problem_uav_from_json(uavs[i], index_path("uavs", i), frame));
   c.destinations = destinations_from_json(p, "destinations", false, frame);
   if (p.contains("objective")) c.objective = objective_from_json(p);
+  c.terminals = terminals_from_json(p, false, frame);
   return c;
 }
 
@@ -293,6 +314,14 @@ Command command_from_json(std::string_view method, const json& p, const Frame& f
     if (!p.contains("objective")) bad_field("objective", "required");
     return SetObjective{objective_from_json(p)};
   }
+  if (method == "terminals.add") {
+    require_object(p, "", {"mission", "terminals"});
+    return AddTerminals{terminals_from_json(p, true, frame)};
+  }
+  if (method == "terminals.remove") {
+    require_object(p, "", {"mission", "ids"});
+    return RemoveTerminals{read_strings(p, "", "ids", true)};
+  }
   if (method == "uavs.set_home") {
     require_object(p, "", {"mission", "id", "home"});
     const json& h = read_object(p, "", "home");
@@ -313,6 +342,7 @@ struct ToJson {
       dests.push_back(destination_to_json(d));
     json out = {{"uavs", uavs}, {"destinations", dests}};
     if (c.objective != ObjectiveKind::total) out["objective"] = objective_name(c.objective);
+    if (!c.terminals.empty()) out["terminals"] = terminals_to_json(c.terminals);
     return out;
   }
   json operator()(const AddDestinations& c) const {
@@ -334,6 +364,10 @@ struct ToJson {
   json operator()(const SetObjective& c) const {
     return {{"objective", objective_name(c.objective)}};
   }
+  json operator()(const AddTerminals& c) const {
+    return {{"terminals", terminals_to_json(c.terminals)}};
+  }
+  json operator()(const RemoveTerminals& c) const { return {{"ids", c.ids}}; }
 };
 
 }  // namespace
@@ -353,7 +387,7 @@ json route_to_json(const MissionRoute& r, const Frame& frame, const LegEnd& end)
                     {"length", l.length},
                     {"arrival_heading", heading}});
   }
-  json out = {{"uav", r.uav},       {"sequence", r.sequence}, {"end", "home"},
+  json out = {{"uav", r.uav},       {"sequence", r.sequence}, {"end", r.end},
               {"length", r.length}, {"time", r.time},         {"legs", legs}};
   if (r.range_short) out["range_short"] = true;
   return out;
@@ -395,6 +429,8 @@ json verify_to_json(const VerifyReport& r) {
           {"within_ranges", r.within_ranges},
           {"destinations_once", r.destinations_once},
           {"bound_within_cost", r.bound_within_cost},
+          {"landing", r.landing},
+          {"certificate_ok", r.certificate_ok},
           {"incremental_weight", r.incremental_weight},
           {"rebuilt_weight", r.rebuilt_weight},
           {"served_cost", r.served_cost},

@@ -20,6 +20,9 @@ enum Tag : std::uint8_t {
   kUpdateUav = 6,
   kSetHome = 7,
   kSetObjective = 8,
+  kAddTerminals = 9,
+  kRemoveTerminals = 10,
+  kCreateLanding = 11,  // mission.create with landing sites: kCreate's, the sites before the frame
   kSnapshot = 100,
 };
 constexpr std::uint8_t kOriginMark = 0x6f;  // 'o'
@@ -72,6 +75,11 @@ class Writer {
   void origin(const std::optional<LatLon>& o) {
     if (!o) return u8(0);
     u8(kOriginMark), f64(o->lat), f64(o->lon);
+  }
+  void terminals(const std::vector<Terminal>& v) {
+    u32(static_cast<std::uint32_t>(v.size()));
+    for (const auto& t : v)
+      str(t.id), point(t.at);
   }
 };
 
@@ -169,6 +177,13 @@ class Reader {
     }
     return o;
   }
+  std::vector<Terminal> terminals() {
+    std::vector<Terminal> v(count(20));
+    for (auto& t : v)
+      t.id = str(), t.at = point();
+    return v;
+  }
+  bool done() const { return at_ == b_.size(); }
   void end() const {
     if (at_ != b_.size()) fail("trailing bytes");
   }
@@ -186,12 +201,13 @@ class Reader {
 struct Encode {
   Writer& w;
   void operator()(const CreateMission& c) const {
-    w.u8(kCreate);
+    w.u8(c.terminals.empty() ? kCreate : kCreateLanding);
     w.u32(static_cast<std::uint32_t>(c.uavs.size()));
     for (const Uav& u : c.uavs)
       w.uav(u);
     w.destinations(c.destinations);
     w.objective(c.objective);
+    if (!c.terminals.empty()) w.terminals(c.terminals);
     w.origin(c.origin);
   }
   void operator()(const AddDestinations& c) const {
@@ -207,6 +223,8 @@ struct Encode {
   }
   void operator()(const SetHome& c) const { w.u8(kSetHome), w.str(c.id), w.pose(c.home); }
   void operator()(const SetObjective& c) const { w.u8(kSetObjective), w.objective(c.objective); }
+  void operator()(const AddTerminals& c) const { w.u8(kAddTerminals), w.terminals(c.terminals); }
+  void operator()(const RemoveTerminals& c) const { w.u8(kRemoveTerminals), w.strings(c.ids); }
 };
 
 // Formats 1 (no frame, no fleet fields) and 2 (the frame, no fleet fields)
@@ -233,18 +251,33 @@ Command decode_command(const Bytes& body) {
   Reader r(body);
   const std::uint8_t format = check_format(r);
   Command out;
-  switch (r.u8()) {
-    case kCreate: {
+  const std::uint8_t tag = r.u8();
+  switch (tag) {
+    case kCreate:
+    case kCreateLanding: {
       CreateMission c;
       c.uavs.resize(r.count(37));
       for (auto& u : c.uavs)
         u = r.uav();
       c.destinations = r.destinations();
       if (r.fleet()) c.objective = r.objective();
+      if (tag == kCreateLanding) {
+        if (!r.fleet()) Reader::fail("unknown command tag");
+        c.terminals = r.terminals();
+        if (c.terminals.empty()) Reader::fail("a landing mission without sites");
+      }
       c.origin = r.origin(format);
       out = std::move(c);
       break;
     }
+    case kAddTerminals:  // landing sites came with format 3
+      if (!r.fleet()) Reader::fail("unknown command tag");
+      out = AddTerminals{r.terminals()};
+      break;
+    case kRemoveTerminals:
+      if (!r.fleet()) Reader::fail("unknown command tag");
+      out = RemoveTerminals{r.strings()};
+      break;
     case kAddDestinations:
       out = AddDestinations{r.destinations()};
       break;
@@ -304,6 +337,16 @@ Bytes encode_snapshot(const MissionSnapshot& s) {
     w.u64(d.vertex);
   }
   w.origin(s.origin);
+  if (s.landing) {
+    // Landing sites after the rest (a snapshot without them ends above).
+    w.u8(1);
+    w.u32(static_cast<std::uint32_t>(s.terminals.size()));
+    for (const auto& t : s.terminals) {
+      w.str(t.terminal.id);
+      w.point(t.terminal.at);
+      w.u8(t.in_use ? 1 : 0);
+    }
+  }
   return std::move(w.out);
 }
 
@@ -328,6 +371,18 @@ MissionSnapshot decode_snapshot(const Bytes& body) {
     d.vertex = r.u64();
   }
   s.origin = r.origin(format);
+  if (r.fleet() && !r.done()) {
+    if (r.u8() != 1) Reader::fail("bad landing flag");
+    s.landing = true;
+    s.terminals.resize(r.count(21));
+    for (auto& t : s.terminals) {
+      t.terminal.id = r.str();
+      t.terminal.at = r.point();
+      const std::uint8_t in_use = r.u8();
+      if (in_use > 1) Reader::fail("bad in-use flag");
+      t.in_use = in_use == 1;
+    }
+  }
   r.end();
   return s;
 }

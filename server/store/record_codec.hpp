@@ -28,8 +28,10 @@ class DecodeError : public std::runtime_error {
 
 /// Format of bodies written by this version. Format 3: the fleet's fields
 /// (a UAV's speed and range, a destination's priority, the mission's
-/// objective, a range in uavs.update, mission.set_objective) and, closing
-/// create records and snapshots, the mission's frame. Format 2 bodies
+/// objective, a range in uavs.update, mission.set_objective), landing
+/// sites (terminals.add/remove, a create with sites, a snapshot's sites
+/// after its frame) and, closing create records and snapshots, the
+/// mission's frame. Format 2 bodies
 /// (the frame, no fleet fields) and format 1 bodies (neither) still decode,
 /// the missing fields at their defaults.
 inline constexpr std::uint8_t kRecordFormat = 3;
