@@ -41,6 +41,7 @@ add_executable(uavroute_tests
   core/geo_frame_test.cpp
   core/leg_geometry_test.cpp
   incremental/forest_test.cpp
+  incremental/landing_fleet_test.cpp
   incremental/landing_test.cpp
   incremental/mission_test.cpp
   incremental/mission_fleet_test.cpp
