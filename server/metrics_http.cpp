@@ -1,10 +1,6 @@
 #include "server/metrics_http.hpp"
 
-#include <spdlog/spdlog.h>
-
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
-#include <optional>
+#include "server/http_session.hpp"
 
 namespace uavroute::server {
 
@@ -13,42 +9,17 @@ namespace beast = boost::beast;
 namespace http = beast::http;
 using asio::ip::tcp;
 
-class MetricsHttpConnection : public std::enable_shared_from_this<MetricsHttpConnection> {
+class MetricsHttpConnection : public HttpSession<MetricsHttpConnection> {
  public:
   MetricsHttpConnection(tcp::socket socket, const TokenSet* tokens,
                         const metrics::Registry& registry)
-      : stream_(std::move(socket)), tokens_(tokens), registry_(registry) {}
-
-  void start() { read(); }
-  void close() {
-    asio::post(stream_.get_executor(), [self = shared_from_this()] {
-      boost::system::error_code ignored;
-      self->stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
-      self->stream_.close();
-    });
-  }
+      : HttpSession(std::move(socket)), tokens_(tokens), registry_(registry) {}
 
  private:
-  void read() {
-    parser_.emplace();
-    parser_->header_limit(8 * 1024);
-    parser_->body_limit(0);
-    stream_.expires_after(std::chrono::seconds(10));
-    http::async_read(stream_, buffer_, *parser_,
-                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                       if (ec) {
-                         self->stream_.close();
-                         return;
-                       }
-                       self->respond(self->parser_->release());
-                     });
-  }
+  friend class HttpSession<MetricsHttpConnection>;
 
-  void respond(const http::request<http::empty_body>& req) {
-    res_ = {};
-    res_.version(req.version());
-    res_.keep_alive(req.keep_alive());
-    res_.set(http::field::server, "uavrouted");
+  void respond(const Request& req) {
+    begin(req);
     const std::string target(req.target().substr(0, req.target().find('?')));
     if (req.method() != http::verb::get) {
       reply(http::status::method_not_allowed, "only GET\n");
@@ -63,16 +34,7 @@ class MetricsHttpConnection : public std::enable_shared_from_this<MetricsHttpCon
       res_.set(http::field::content_type, metrics::kContentType);
       res_.body() = registry_.render();
     }
-    res_.prepare_payload();
-    http::async_write(stream_, res_,
-                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                        if (ec || !self->res_.keep_alive()) {
-                          boost::system::error_code ignored;
-                          self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
-                          return;
-                        }
-                        self->read();
-                      });
+    send();
   }
 
   void reply(http::status status, const char* text) {
@@ -81,22 +43,14 @@ class MetricsHttpConnection : public std::enable_shared_from_this<MetricsHttpCon
     res_.body() = text;
   }
 
-  bool authorized(const http::request<http::empty_body>& req) const {
+  bool authorized(const Request& req) const {
     if (!tokens_) return true;
-    const auto it = req.find(http::field::authorization);
-    if (it == req.end()) return false;
-    const std::string_view v(it->value().data(), it->value().size());
-    constexpr std::string_view kBearer = "Bearer ";
-    if (v.size() <= kBearer.size() || v.substr(0, kBearer.size()) != kBearer) return false;
-    return tokens_->accepts(v.substr(kBearer.size()));
+    const auto token = bearer_token(req);
+    return token && tokens_->accepts(*token);
   }
 
-  beast::tcp_stream stream_;
   const TokenSet* tokens_;
   const metrics::Registry& registry_;
-  beast::flat_buffer buffer_{8 * 1024};
-  std::optional<http::request_parser<http::empty_body>> parser_;
-  http::response<http::string_body> res_;
 };
 
 MetricsHttp::MetricsHttp(asio::io_context& io, tcp::acceptor acceptor, const TokenSet* tokens,
@@ -108,18 +62,7 @@ void MetricsHttp::start() {
 }
 
 void MetricsHttp::accept_next() {
-  if (stopped_) return;
-  acceptor_.async_accept(asio::make_strand(io_), [this](beast::error_code ec, tcp::socket socket) {
-    if (stopped_ || ec == asio::error::operation_aborted) return;
-    if (ec) {
-      // Out of descriptors or the like: try again later, never give up.
-      spdlog::warn("metrics: accept: {}", ec.message());
-      retry_.expires_after(std::chrono::milliseconds(200));
-      retry_.async_wait([this](beast::error_code e) {
-        if (!e) accept_next();
-      });
-      return;
-    }
+  accept_forever(io_, acceptor_, retry_, stopped_, "metrics", [this](tcp::socket socket) {
     auto conn = std::make_shared<MetricsHttpConnection>(std::move(socket), tokens_, registry_);
     {
       std::lock_guard<std::mutex> g(lock_);
@@ -131,7 +74,6 @@ void MetricsHttp::accept_next() {
       }
     }
     if (conn) conn->start();
-    accept_next();
   });
 }
 

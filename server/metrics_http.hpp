@@ -6,6 +6,7 @@
 
 #include <utility>  // before Boost 1.74 asio: it needs std::exchange
 
+#include <atomic>
 #include <boost/asio.hpp>
 #include <list>
 #include <memory>
@@ -40,7 +41,7 @@ class MetricsHttp {
   boost::asio::steady_timer retry_;
   std::mutex lock_;
   std::list<std::weak_ptr<MetricsHttpConnection>> open_;
-  bool stopped_ = false;
+  std::atomic<bool> stopped_{false};
 };
 
 }  // namespace uavroute::server

@@ -87,6 +87,7 @@ int run(const Options& opt) {
   std::printf("listening on %s\n", net.address().c_str());
   if (const auto m = net.metrics_address())
     std::printf("metrics on http://%s/metrics\n", m->c_str());
+  if (const auto h = net.http_address()) std::printf("map on http://%s/\n", h->c_str());
   std::fflush(stdout);
   std::thread restorer = start_restore(net, service);
   struct Join {

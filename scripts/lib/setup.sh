@@ -35,6 +35,7 @@ UAVROUTE_PACKAGES=(
   libgeographiclib-dev
   libjs-leaflet
   chromium
+  curl
 )
 
 uavroute_missing_packages() {

@@ -2,11 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 #include <deque>
 #include <optional>
+
+#include "server/http_session.hpp"
 
 namespace uavroute::server {
 
@@ -84,45 +84,21 @@ class MapSocket : public std::enable_shared_from_this<MapSocket> {
   bool closed_ = false;
 };
 
-class MapConnection : public std::enable_shared_from_this<MapConnection> {
+class MapConnection : public HttpSession<MapConnection> {
  public:
   MapConnection(tcp::socket socket, MapHttp& server)
-      : stream_(std::move(socket)), server_(server) {}
-  void start() { read(); }
-  void close() {
-    asio::post(stream_.get_executor(), [self = shared_from_this()] { self->stream_.close(); });
-  }
+      : HttpSession(std::move(socket)), server_(server) {}
 
  private:
-  void read() {
-    parser_.emplace();
-    parser_->header_limit(8 * 1024);
-    parser_->body_limit(0);
-    stream_.expires_after(std::chrono::seconds(10));
-    http::async_read(stream_, buffer_, *parser_,
-                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                       if (ec) {
-                         self->stream_.close();
-                         return;
-                       }
-                       self->respond(self->parser_->release());
-                     });
-  }
+  friend class HttpSession<MapConnection>;
 
   void respond(Request req) {
     const std::string_view target(req.target().data(), req.target().size());
     const std::string_view path = target.substr(0, target.find('?'));
-    const auto auth = req.find(http::field::authorization);
-    const std::string_view header =
-        auth == req.end() ? std::string_view()
-                          : std::string_view(auth->value().data(), auth->value().size());
-    res_ = {};
-    res_.version(req.version());
-    res_.keep_alive(req.keep_alive());
-    res_.set(http::field::server, "uavrouted");
+    begin(req);
     if (req.method() != http::verb::get) {
       reply(http::status::method_not_allowed, "text/plain", "only GET\n");
-    } else if (!server_.authorized(header, target)) {
+    } else if (!server_.authorized(bearer_token(req), target)) {
       reply(http::status::unauthorized, "text/plain",
             "unauthorized: open the page with ?token=TOKEN (or send Authorization: Bearer)\n");
     } else if (path == "/ws" && websocket::is_upgrade(req)) {
@@ -138,16 +114,7 @@ class MapConnection : public std::enable_shared_from_this<MapConnection> {
     } else {
       reply(http::status::not_found, "text/plain", "not found\n");
     }
-    res_.prepare_payload();
-    http::async_write(stream_, res_,
-                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                        if (ec || !self->res_.keep_alive()) {
-                          beast::error_code ignored;
-                          self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
-                          return;
-                        }
-                        self->read();
-                      });
+    send();
   }
 
   void reply(http::status status, const std::string& type, const std::string& body) {
@@ -160,11 +127,7 @@ class MapConnection : public std::enable_shared_from_this<MapConnection> {
     res_.body() = body;
   }
 
-  beast::tcp_stream stream_;
   MapHttp& server_;
-  beast::flat_buffer buffer_{8 * 1024};
-  std::optional<http::request_parser<http::empty_body>> parser_;
-  http::response<http::string_body> res_;
 };
 
 namespace {
@@ -190,13 +153,9 @@ std::string decoded(std::string_view s) {
 
 }  // namespace
 
-bool MapHttp::authorized(std::string_view header, std::string_view target) const {
+bool MapHttp::authorized(std::optional<std::string_view> bearer, std::string_view target) const {
   if (!tokens_) return true;
-  constexpr std::string_view kBearer = "Bearer ";
-  if (header.size() > kBearer.size() && header.substr(0, kBearer.size()) == kBearer &&
-      tokens_->accepts(header.substr(kBearer.size()))) {
-    return true;
-  }
+  if (bearer && tokens_->accepts(*bearer)) return true;
   const auto q = target.find('?');
   if (q == std::string_view::npos) return false;
   std::string_view query = target.substr(q + 1);
@@ -244,17 +203,7 @@ bool MapHttp::admit(const std::shared_ptr<T>&) {
 }
 
 void MapHttp::accept_next() {
-  if (stopped_) return;
-  acceptor_.async_accept(asio::make_strand(io_), [this](beast::error_code ec, tcp::socket socket) {
-    if (stopped_ || ec == asio::error::operation_aborted) return;
-    if (ec) {
-      spdlog::warn("map: accept: {}", ec.message());
-      retry_.expires_after(std::chrono::milliseconds(200));
-      retry_.async_wait([this](beast::error_code e) {
-        if (!e) accept_next();
-      });
-      return;
-    }
+  accept_forever(io_, acceptor_, retry_, stopped_, "map", [this](tcp::socket socket) {
     auto conn = std::make_shared<MapConnection>(std::move(socket), *this);
     {
       std::lock_guard<std::mutex> g(lock_);
@@ -265,7 +214,6 @@ void MapHttp::accept_next() {
       }
     }
     if (conn) conn->start();
-    accept_next();
   });
 }
 

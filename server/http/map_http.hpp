@@ -26,6 +26,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -61,7 +62,8 @@ class MapHttp {
 
   // For the connections.
   const MapFiles& files() const { return files_; }
-  bool authorized(std::string_view header, std::string_view target) const;
+  /// The token set accepts the request's bearer token or its ?token=.
+  bool authorized(std::optional<std::string_view> bearer, std::string_view target) const;
   void open_socket(const std::shared_ptr<MapSocket>& socket);
 
  private:
