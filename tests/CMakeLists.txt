@@ -107,6 +107,8 @@ add_test(NAME cli.import COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_cli
   $<TARGET_FILE:uavroute> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.map_http COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_http_test.sh
   $<TARGET_FILE:uavrouted>)
+add_test(NAME cli.fleet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fleet_cli_test.sh
+  $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute>)
 add_test(NAME cli.geo_demo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/geo_demo_test.sh
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/zurich.jsonl)
 add_test(NAME cli.landing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/landing_cli_test.sh
