@@ -1,11 +1,16 @@
 #include "incremental/plan_search.hpp"
 
+#include <algorithm>
+
+#include "core/fleet_best.hpp"
 #include "core/optimiser.hpp"
 #include "core/search_instance.hpp"
 
 namespace uavroute {
 
-PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& options) {
+namespace {
+
+SearchInstance instance_of(const PlanJob& job) {
   std::vector<SearchVehicle> vehicles;
   vehicles.reserve(job.vehicles.size());
   for (const Uav& u : job.vehicles) {
@@ -17,12 +22,25 @@ PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& option
     if (u.max_length) v.max_length = *u.max_length;
     vehicles.push_back(v);
   }
-  const SearchInstance instance(std::move(vehicles), job.points,
-                                Objective(job.objective, job.priorities));
-  StartPlan start;
-  start.routes = job.routes;
-  start.headings = job.headings;
-  start.settled = job.settled;
+  return SearchInstance(std::move(vehicles), job.points, Objective(job.objective, job.priorities));
+}
+
+bool ranged(const PlanJob& job) {
+  return std::any_of(job.vehicles.begin(), job.vehicles.end(),
+                     [](const Uav& u) { return u.max_length.has_value(); });
+}
+
+bool leaves_out(const PlanJob& job) {
+  std::size_t served = 0;
+  for (const auto& r : job.routes)
+    served += r.size();
+  return served < job.destinations.size();
+}
+
+}  // namespace
+
+PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& options) {
+  const SearchInstance instance = instance_of(job);
   OptimiserOptions o;
   o.seed = options.seed;
   o.iterations = options.iterations;
@@ -31,10 +49,33 @@ PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& option
   o.headings = options.headings;
   o.temperature = options.temperature;
   o.warm = options.warm;
-  const OptimiserResult r = optimise_plan(instance, start, o);
+  StartPlan start;
+  // Which destinations to serve, when the ranges leave some out, is a
+  // choice over the whole plan that the served one made greedily, change
+  // by change (first come, first served). One search in `restart_every`
+  // therefore starts where `best` does — insertion by priority from empty
+  // routes, a cold search at best's temperature — and the mission keeps
+  // whichever serves more priority, then has the better objective.
+  const bool restart =
+      options.restart_every > 0 && options.seed % options.restart_every == 0 && leaves_out(job);
+  if (restart) {
+    start = insertion_start(instance);
+    o.temperature = OptimiserOptions{}.temperature;
+    o.warm = false;
+  } else {
+    start.routes = job.routes;
+    start.headings = job.headings;
+    start.settled = job.settled;
+  }
+  OptimiserResult r = optimise_plan(instance, start, o);
+  // Ranges are judged on straight lengths while searching: where the
+  // search chose what to serve, a flown route may break its range; it
+  // gives up stops until it fits, as best's plans do (fit_flown_ranges),
+  // and the mission judges the plan by what it then serves.
+  if (ranged(job)) fit_flown_ranges(instance, r.routes, r.unassigned, options.headings);
   PlanSearchResult out;
   out.cost = r.cost;
-  out.improved = r.improved;
+  out.improved = r.improved || restart;
   for (const Route& route : r.routes) {
     std::vector<std::uint32_t> order;
     std::vector<Angle> headings;

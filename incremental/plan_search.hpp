@@ -23,6 +23,10 @@ struct PlanSearchOptions {
   /// slices): skip the optimiser's first sweep over every destination and
   /// go straight to ruin and recreate (OptimiserOptions::warm).
   bool warm = false;
+  /// While the ranges leave destinations out, the searches whose seed is a
+  /// multiple of this start from scratch (insertion by priority, as `best`
+  /// does) instead of from the served plan; 0: never.
+  std::uint64_t restart_every = 3;
 };
 
 struct PlanSearchResult {
@@ -32,7 +36,9 @@ struct PlanSearchResult {
   bool improved = false;                           // shorter than the job's plan
 };
 
-/// Searches from the job's plan; never returns a plan longer than it.
+/// Searches from the job's plan (or from scratch, see restart_every). The
+/// routes keep their ranges as flown; the mission judges the result
+/// (Mission::apply_plan: more priority served first, then the objective).
 PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& options);
 
 }  // namespace uavroute

@@ -46,6 +46,7 @@ add_executable(uavroute_tests
   incremental/mission_test.cpp
   incremental/mission_fleet_test.cpp
   incremental/plan_test.cpp
+  incremental/plan_priority_test.cpp
   server/service_test.cpp
   server/protocol_examples_test.cpp
   server/fleet_protocol_test.cpp
