@@ -105,8 +105,8 @@ class LiveRun {
         next_sample += o_.sample;
       }
     }
-    record(o_.seconds);  // right after the last change, with no pause
-    watch();
+    record(o_.seconds);                     // right after the last change, with no pause
+    watch(std::chrono::milliseconds(500));  // the last versions' notifications
     report();
     client_.call("mission.delete", {{"mission", name_}});
     return 0;
@@ -133,6 +133,12 @@ class LiveRun {
         "mission.create",
         {{"mission", name_}, {"uavs", uavs}, {"destinations", dests}, {"objective", o_.objective}});
     watcher_.call("mission.subscribe", {{"mission", name_}});
+    // The routes as created: what the notifications change from.
+    const json now = client_.call("routes.get", {{"mission", name_}, {"max_legs", 1}});
+    for (const json& r : now["routes"]) {
+      served_[r["uav"].get<std::string>()] = {r["length"].get<double>(),
+                                              r.value("range_short", false)};
+    }
   }
 
   // UAV k of the model and its JSON (speed and range only when asked for).
@@ -167,24 +173,31 @@ class LiveRun {
     return client_.call("routes.get", {{"mission", name_}, {"max_legs", 1}})["unassigned"].size();
   }
 
-  // Every served route of every version published so far, against the
-  // range its UAV had reported at that version.
-  void watch() {
-    while (auto n = watcher_.next_notification(std::chrono::milliseconds(0))) {
+  // Every version published so far: its changed routes replace what the
+  // watcher knows, and every UAV's route as it stands at that version is
+  // checked against the range its UAV had reported by then. `wait` is how
+  // long to wait for the first notification (a zero wait would read only
+  // what the client has buffered already, never the socket).
+  void watch(std::chrono::milliseconds wait = std::chrono::milliseconds(1)) {
+    while (auto n = watcher_.next_notification(wait)) {
       if ((*n)["method"] != "routes.changed") continue;
       const json& p = (*n)["params"];
       const std::uint64_t version = p["version"].get<std::uint64_t>();
       ++versions_;
+      for (const json& id : p.value("removed", json::array()))
+        served_.erase(id.get<std::string>());
       for (const json& r : p["routes"]) {
-        const auto& history = ranges_.at(r["uav"].get<std::string>());
+        served_[r["uav"].get<std::string>()] = {r["length"].get<double>(),
+                                                r.value("range_short", false)};
+      }
+      for (const auto& [uav, route] : served_) {
+        const auto& history = ranges_.at(uav);
         std::optional<double> range;
         for (const auto& [v, len] : history) {
           if (v <= version) range = len;
         }
         ++routes_checked_;
-        if (range && !r.value("range_short", false) && r["length"].get<double>() > *range) {
-          ++over_range_;
-        }
+        if (range && !route.range_short && route.length > *range) ++over_range_;
       }
     }
   }
@@ -261,10 +274,13 @@ class LiveRun {
     std::printf("verify: %s (served %.1f m, MVA %.1f m; within ranges: %s)\n",
                 v["ok"].get<bool>() ? "ok" : "FAILED", v["served_cost"].get<double>(),
                 v["mva_cost"].get<double>(), v.value("within_ranges", false) ? "yes" : "NO");
+    const std::uint64_t final_version =
+        client_.call("routes.get", {{"mission", name_}, {"max_legs", 1}})["version"];
     std::printf(
-        "objective %s; %zu versions published, %zu served routes checked against their "
-        "ranges: %zu over\n",
-        o_.objective.c_str(), versions_, routes_checked_, over_range_);
+        "objective %s; %zu versions published and checked (the mission at version %llu; "
+        "%zu routes against the range in force at their version): %zu over\n",
+        o_.objective.c_str(), versions_, static_cast<unsigned long long>(final_version),
+        routes_checked_, over_range_);
     if (joined_) {
       std::printf(
           "a UAV with range %.0f m joined at %.0f s: unassigned %zu before, %zu right after\n",
@@ -316,6 +332,11 @@ class LiveRun {
   std::vector<Point> bases_;
   // Per UAV, the range in force from each version on.
   std::map<std::string, std::vector<std::pair<std::uint64_t, std::optional<double>>>> ranges_;
+  struct Served {
+    double length = 0.0;
+    bool range_short = false;
+  };
+  std::map<std::string, Served> served_;  // every UAV's route as last published
   std::size_t versions_ = 0, routes_checked_ = 0, over_range_ = 0;
   std::optional<std::pair<std::size_t, std::size_t>> joined_;
 };
