@@ -290,6 +290,17 @@ class Mission {
     MvaRoute mva;        // the fallback: MVA's route, or CF's for a landing mission
     PlanRoute plan;
     std::string site;  // a landing mission: the site its routes end at
+    // range_short's last answer and what it was computed from: asked for
+    // every candidate gap of a repair, it is flown again only when the
+    // pose, the home, the range or the radius has changed.
+    struct ShortMemo {
+      Pose pose{};
+      Point home{};
+      double range = -1.0;
+      double radius = -1.0;
+      bool value = false;
+    };
+    mutable ShortMemo short_memo{};
   };
   struct SiteState {
     Terminal site;
@@ -313,8 +324,9 @@ class Mission {
 
   // The plan's repairs (mission_plan.cpp). plan_insert puts z where the
   // objective grows least within the ranges, or lists it unassigned (false).
+  // `only`, when given, limits it to the routes of the slots marked there.
   bool plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip = kNoSlot,
-                   bool local = true);
+                   bool local = true, const std::vector<char>* only = nullptr);
   void plan_remove(VertexId z, std::vector<std::string>& changed);
   void plan_take_over(UavState& fresh, std::vector<std::string>& changed);
   void plan_set(UavState& u, PlanRoute route);
@@ -334,11 +346,14 @@ class Mission {
   // The gaps of every route where z could go within the range (a straight
   // lower bound on the insertion filters them before any Dubins flight).
   void range_gaps(VertexId z, std::uint32_t skip,
-                  std::vector<std::pair<std::uint32_t, std::size_t>>& gaps) const;
+                  std::vector<std::pair<std::uint32_t, std::size_t>>& gaps,
+                  const std::vector<char>* only = nullptr) const;
   // Routes over their range lose stops (lowest priority first, then the one
   // whose removal saves most), which go elsewhere or are unassigned.
   void plan_keep_ranges(std::vector<std::string>& changed);
-  // Unassigned destinations, highest priority first, where they now fit.
+  // Unassigned destinations, highest priority first, where they now fit:
+  // in the routes of `changed` (the others are as they were when each was
+  // found to fit nowhere), or in every route after reassign_all_ is set.
   void plan_reassign(std::vector<std::string>& changed);
   // The plan from scratch by insertion (a restore of a constrained mission).
   void plan_rebuild();
@@ -377,6 +392,9 @@ class Mission {
   std::vector<std::string> id_of_vertex_;  // vertex → destination or UAV id
   std::vector<std::uint32_t> plan_owner_;  // destination vertex → slot of its served route
   std::set<VertexId> unassigned_;          // live destinations in no served route
+  // The next commit tries the unassigned in every route: the plan was
+  // replaced (the optimiser's, a rebuild), not repaired route by route.
+  bool reassign_all_ = true;
   ObjectiveKind objective_ = ObjectiveKind::total;
   std::size_t ranged_count_ = 0;  // UAVs with a max_length
   std::uint64_t version_ = 0;

@@ -42,7 +42,7 @@ void Mission::plan_set(UavState& u, PlanRoute route) {
 }
 
 bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::uint32_t skip,
-                          bool local) {
+                          bool local, const std::vector<char>* only) {
   // Candidate places: next to z's neighbours in the plane (two Delaunay
   // rings), at the start of nearby UAVs' routes, and at both ends of the
   // route of the UAV whose tree holds z — never a scan of every position.
@@ -81,6 +81,7 @@ bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::ui
     std::sort(gaps.begin(), gaps.end());
     gaps.erase(std::unique(gaps.begin(), gaps.end()), gaps.end());
     for (const auto& [slot, gap] : gaps) {
+      if (only != nullptr && (*only)[slot] == 0) continue;
       const UavState& u = uav_in_slot(slot);
       if (ranged() && range_short(u)) continue;
       const Insertion at = flyer(u).insertion(u.plan, gap, z);
@@ -92,7 +93,7 @@ bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::ui
   search();
   if (best_slot == kNoSlot && ranged()) {
     gaps.clear();
-    range_gaps(z, skip, gaps);
+    range_gaps(z, skip, gaps, only);
     search();
   }
   plan_owner_[z] = best_slot;
@@ -263,6 +264,7 @@ ChangeResult Mission::apply_plan(const PlanJob& job,
   if (left > left_now) return none;
   if (left == left_now && !(value < served - 1e-9 * std::max(1.0, served))) return none;
   unassigned_.clear();
+  reassign_all_ = true;  // what the search left out was never tried in every route
   for (std::size_t i = 0; i < seen.size(); ++i) {
     if (!seen[i]) {
       unassigned_.insert(job.destinations[i]);

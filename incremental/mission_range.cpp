@@ -17,10 +17,18 @@ void Mission::track_range(const Uav& before, const Uav& after) {
 
 bool Mission::range_short(const UavState& u) const {
   if (!u.uav.max_length) return false;
+  const Point home = u.uav.home_pose().point();
+  UavState::ShortMemo& memo = u.short_memo;
+  const Pose& p = u.uav.pose;
+  if (memo.pose.x == p.x && memo.pose.y == p.y && memo.pose.heading == p.heading &&
+      memo.home == home && memo.range == *u.uav.max_length && memo.radius == u.uav.turn_radius) {
+    return memo.value;
+  }
   // The empty route, as flown: the way home from the current pose.
-  Pose from = u.uav.pose;
-  return fly_free(from, u.uav.home_pose().point(), u.uav.turn_radius, kNoVertex).length >
-         *u.uav.max_length;
+  Pose from = p;
+  const bool value = fly_free(from, home, u.uav.turn_radius, kNoVertex).length > *u.uav.max_length;
+  memo = {p, home, *u.uav.max_length, u.uav.turn_radius, value};
+  return value;
 }
 
 PlanObjective Mission::plan_objective() const {
@@ -41,11 +49,16 @@ double Mission::unassigned_priority() const {
 }
 
 void Mission::range_gaps(VertexId z, std::uint32_t skip,
-                         std::vector<std::pair<std::uint32_t, std::size_t>>& gaps) const {
+                         std::vector<std::pair<std::uint32_t, std::size_t>>& gaps,
+                         const std::vector<char>* only) const {
   const Point zp = forest_.position(z);
+  // sqrt of the squared distance: std::hypot's overflow guard is not needed
+  // for range-checked coordinates and costs several times more here, where
+  // every gap of every route is bounded for every unassigned destination.
+  const auto straight = [](Point a, Point b) { return std::sqrt(squared_distance(a, b)); };
   for (const std::string& id : uav_order_) {
     const UavState& u = uav_by_id_.at(id);
-    if (u.slot == skip || range_short(u)) continue;
+    if (u.slot == skip || (only != nullptr && (*only)[u.slot] == 0) || range_short(u)) continue;
     const double room = u.uav.max_length ? *u.uav.max_length - u.plan.length
                                          : std::numeric_limits<double>::infinity();
     // A Dubins leg is never shorter than the straight one: an insertion
@@ -54,7 +67,7 @@ void Mission::range_gaps(VertexId z, std::uint32_t skip,
       const Point a = g == 0 ? u.uav.pose.point() : forest_.position(u.plan.stops[g - 1]);
       const Point b =
           g < u.plan.stops.size() ? forest_.position(u.plan.stops[g]) : u.uav.home_pose().point();
-      if (distance(a, zp) + distance(zp, b) - u.plan.legs[g].length <= room) {
+      if (straight(a, zp) + straight(zp, b) - u.plan.legs[g].length <= room) {
         gaps.emplace_back(u.slot, g);
       }
     }
@@ -99,7 +112,23 @@ void Mission::plan_keep_ranges(std::vector<std::string>& changed) {
 }
 
 void Mission::plan_reassign(std::vector<std::string>& changed) {
+  // Each unassigned destination fitted nowhere when it was last tried, in
+  // every route; a route this change did not touch (its stops, pose, range
+  // and home as they were) still has no room for it. Only the touched ones
+  // are tried, unless the plan was replaced as a whole (or a landing
+  // mission's sites moved its routes' ends): then every route.
+  const bool all = reassign_all_ || landing_;
+  reassign_all_ = false;
   if (unassigned_.empty()) return;
+  std::vector<char> only(uav_of_slot_.size(), 0);
+  bool any = all;
+  for (const std::string& id : changed) {
+    const auto it = uav_by_id_.find(id);
+    if (it == uav_by_id_.end()) continue;  // removed
+    only[it->second.slot] = 1;
+    any = true;
+  }
+  if (!any) return;
   std::vector<std::pair<std::uint32_t, VertexId>> order;
   for (VertexId v : unassigned_)
     order.emplace_back(dest_by_id_.at(id_of_vertex_[v]).dest.priority, v);
@@ -107,7 +136,7 @@ void Mission::plan_reassign(std::vector<std::string>& changed) {
     return a.first != b.first ? a.first > b.first : a.second < b.second;
   });
   for (const auto& [p, v] : order)
-    plan_insert(v, changed, kNoSlot, false);
+    plan_insert(v, changed, kNoSlot, false, all ? nullptr : &only);
 }
 
 void Mission::plan_rebuild() {
@@ -135,6 +164,7 @@ void Mission::plan_rebuild() {
   std::vector<std::string> changed;
   for (const auto& [p, far, v] : order)
     plan_insert(v, changed);
+  reassign_all_ = true;  // one tried early may fit a route that grew after
   ++epoch_;
 }
 
