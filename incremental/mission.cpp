@@ -141,8 +141,11 @@ ChangeResult Mission::apply_add_uav(const Uav& uav) {
   std::vector<VertexId> owners{v};
   collect_touched(owners);
   refresh_mva(std::move(owners));
-  flyer(u).fly(u.plan);                      // no stops yet: straight home
   std::vector<std::string> changed{uav.id};  // a new UAV always has a new route
+  // With landing sites the fallback routes are CF's, flown in commit():
+  // the new UAV's is needed now, for what it takes over.
+  if (landing_) landing_refresh(changed);
+  flyer(u).fly(u.plan);  // no stops yet: straight home (or to its site)
   plan_take_over(u, changed);
   ++epoch_;
   return commit(std::move(changed));

@@ -181,10 +181,24 @@ std::vector<MissionUnassigned> Mission::unassigned() const {
 }
 
 Length Mission::lower_bound() const {
+  // Where a route from `from` can end, at the least: its home, or in a
+  // mission with landing sites the nearest site in use (any UAV may end at
+  // any of them: the bound relaxes which one the certificate gives it).
+  std::vector<Point> ends;
+  for (const SiteState& s : sites_) {
+    if (s.in_use) ends.push_back(s.site.at);
+  }
+  const auto to_end = [&](const UavState& u, Point from) {
+    if (!landing_ || ends.empty()) return distance(from, u.uav.home_pose().point());
+    double best = std::numeric_limits<double>::infinity();
+    for (Point e : ends)
+      best = std::min(best, distance(from, e));
+    return best;
+  };
   // What every plan flies whatever it serves: each UAV's way home.
   double idle_total = 0.0, idle_time = 0.0, speeds = 0.0;
   for (const auto& [id, u] : uav_by_id_) {
-    const double home = distance(u.uav.pose.point(), u.uav.home_pose().point());
+    const double home = to_end(u, u.uav.pose.point());
     idle_total += home;
     idle_time = std::max(idle_time, home / u.uav.speed);
     speeds += u.uav.speed;
@@ -201,8 +215,7 @@ Length Mission::lower_bound() const {
   for (const auto& [id, d] : dest_by_id_) {
     double best = std::numeric_limits<double>::infinity();
     for (const auto& [uid, u] : uav_by_id_) {
-      const double trip =
-          distance(u.uav.pose.point(), d.dest.at) + distance(d.dest.at, u.uav.home_pose().point());
+      const double trip = distance(u.uav.pose.point(), d.dest.at) + to_end(u, d.dest.at);
       if (!u.uav.max_length || trip <= *u.uav.max_length) best = std::min(best, trip / u.uav.speed);
     }
     if (std::isfinite(best)) bound = std::max(bound, best);

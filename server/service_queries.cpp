@@ -168,7 +168,7 @@ void Service::notify(Entry& e, const std::string& name, const ChangeResult& chan
                          {"length", r.length},
                          {"time", r.time},
                          {"stops", r.sequence.size()},
-                         {"end", "home"}});
+                         {"end", r.end}});
     }
     params["routes"] = std::move(summary);
     params["routes_omitted"] = true;

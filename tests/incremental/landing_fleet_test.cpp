@@ -5,10 +5,13 @@
 // nowhere unassigned.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
 
+#include "core/geometry.hpp"
 #include "incremental/mission.hpp"
 
 using namespace uavroute;
@@ -96,4 +99,92 @@ TEST_CASE("landing mission with makespan and ranges: verified after every change
     }
     check(m, ranges);
   }
+}
+
+TEST_CASE("landing mission: the makespan bound holds over every pairing of UAVs and sites",
+          "[landing][fleet]") {
+  // Straight legs (r = 0), so the optimum is a brute force over which UAV
+  // ends at which site in use, who serves which destination, and in what
+  // order; the bound must stay below it whichever pairing the certificate
+  // chose.
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> coord(-100.0, 100.0);
+  std::uniform_real_distribution<double> speed(0.5, 50.0);
+  for (int instance = 0; instance < 60; ++instance) {
+    CreateMission c;
+    c.objective = ObjectiveKind::makespan;
+    for (const char* id : {"a", "b"}) {
+      Uav u = ranged(id, coord(rng), coord(rng), speed(rng), 1e9);
+      u.turn_radius = 0.0;
+      u.max_length.reset();
+      c.uavs.push_back(u);
+    }
+    const int n = 1 + instance % 3;
+    for (int i = 0; i < n; ++i)
+      c.destinations.push_back({"d" + std::to_string(i), {coord(rng), coord(rng)}});
+    c.terminals = {{"s1", {coord(rng), coord(rng)}}, {"s2", {coord(rng), coord(rng)}}};
+    if (instance % 2) c.terminals.push_back({"s3", {coord(rng), coord(rng)}});
+    Mission m;
+    m.apply(c);
+    std::vector<Point> in_use;
+    for (const Terminal& t : c.terminals) {
+      if (m.terminal_in_use(t.id)) in_use.push_back(t.at);
+    }
+    REQUIRE(in_use.size() == 2);
+    double optimum = std::numeric_limits<double>::infinity();
+    for (int pairing = 0; pairing < 2; ++pairing) {
+      for (int split = 0; split < (1 << n); ++split) {
+        double makespan = 0.0;
+        for (int k = 0; k < 2; ++k) {
+          const Uav& u = c.uavs[k];
+          const Point end = in_use[(k + pairing) % 2];
+          std::vector<int> mine;
+          for (int i = 0; i < n; ++i) {
+            if (((split >> i) & 1) == k) mine.push_back(i);
+          }
+          double best = std::numeric_limits<double>::infinity();
+          do {
+            Point at = u.pose.point();
+            double length = 0.0;
+            for (int i : mine) {
+              length += distance(at, c.destinations[i].at);
+              at = c.destinations[i].at;
+            }
+            best = std::min(best, length + distance(at, end));
+          } while (std::next_permutation(mine.begin(), mine.end()));
+          makespan = std::max(makespan, best / u.speed);
+        }
+        optimum = std::min(optimum, makespan);
+      }
+    }
+    INFO("instance " << instance);
+    CHECK(m.lower_bound() <= optimum * (1 + 1e-9));
+    CHECK(m.objective_cost() >= m.lower_bound() * (1 - 1e-9));
+  }
+}
+
+TEST_CASE("landing mission: a UAV that joins takes over nearby stops within its range",
+          "[landing][fleet]") {
+  // CF's routes would give the newcomer both eastern stops (360 m, more
+  // than its 150 m), so they are no fallback here: what it serves comes
+  // from taking over stops (e1: 80 m), which needs its CF route at once.
+  Mission m;
+  CreateMission c;
+  c.uavs = {ranged("a", 0, 0, 1.0, 1e6)};
+  c.uavs[0].turn_radius = 0.0;
+  c.destinations = {{"near", {10, 10}}, {"e1", {1000, 40}}, {"e2", {1000, -140}}};
+  c.terminals = {{"west", {0, 0}}, {"east", {1000, 0}}};
+  m.apply(c);
+  Uav b = ranged("b", 1000, 0, 1.0, 150.0);
+  b.turn_radius = 0.0;
+  m.add_uav(b);
+  std::map<std::string, double> ranges = {{"a", 1e6}, {"b", 150.0}};
+  check(m, ranges);
+  std::size_t b_stops = 0;
+  for (const MissionRoute& r : m.routes()) {
+    if (r.uav != "b") continue;
+    b_stops = r.sequence.size();
+    CHECK(r.end == "east");
+  }
+  CHECK(b_stops >= 1);
 }
