@@ -91,7 +91,11 @@ void anneal_fleet(FleetPlan& plan, SearchBudget& budget, SearchRandom& rng,
     const double t = t0 * std::pow(tf / t0, progress);
     plan.begin_trial();
     const std::vector<Node> removed = rr.ruin(plan, rng);
-    const double lost = objective.priority_of(rr.recreate(plan, rng));
+    // A plan that serves everything keeps only steps that serve everything
+    // again: the priorities need not order the insertions (always putting
+    // the same ones first trapped the search under makespan and ranges,
+    // where the low-priority ones decided which vehicle had room).
+    const double lost = objective.priority_of(rr.recreate(plan, rng, current_lost > 0.0));
     if (lost > current_lost) {
       plan.rollback();  // more priority fits nowhere now than before
     } else if (lost < current_lost) {

@@ -64,8 +64,8 @@ std::vector<RuinRecreate::Node> RuinRecreate::ruin(FleetPlan& plan, SearchRandom
   return removed;
 }
 
-RuinRecreate::Position RuinRecreate::best_position(const FleetPlan& plan, Node d,
-                                                   SearchRandom* rng) const {
+RuinRecreate::Position RuinRecreate::best_position(const FleetPlan& plan, Node d, SearchRandom* rng,
+                                                   bool idle) const {
   Position best;
   double best_delta = std::numeric_limits<double>::infinity();
   const Objective& o = inst_.objective();
@@ -94,6 +94,17 @@ RuinRecreate::Position RuinRecreate::best_position(const FleetPlan& plan, Node d
     consider(w, 0);
     if (plan.size(w) > 0) consider(w, plan.size(w));
   }
+  // An idle vehicle is one position, offered to every destination: the
+  // near_vehicles lists name only the few nearest (at a shared base, the
+  // same few for everyone), and an idle vehicle out of them would never be
+  // given work again — under makespan, the one that should take it. (Not
+  // while ranges leave destinations out: there a cheap place in an idle
+  // vehicle of short range measured worse for the priority served.)
+  if (idle) {
+    for (std::size_t r = 0; r < plan.route_count(); ++r) {
+      if (plan.size(r) == 0) consider(r, 0);
+    }
+  }
   if (best.route != FleetPlan::kUnassigned) return best;
   for (std::size_t r = 0; r < plan.route_count(); ++r) {  // nothing near fits: every position
     for (std::size_t q = 0; q <= plan.size(r); ++q)
@@ -102,7 +113,8 @@ RuinRecreate::Position RuinRecreate::best_position(const FleetPlan& plan, Node d
   return best;
 }
 
-std::vector<RuinRecreate::Node> RuinRecreate::recreate(FleetPlan& plan, SearchRandom& rng) const {
+std::vector<RuinRecreate::Node> RuinRecreate::recreate(FleetPlan& plan, SearchRandom& rng,
+                                                       bool selective) const {
   std::vector<Node> todo = plan.unassigned(), left;
   // SISR's orders: random, farthest from a depot first, nearest first.
   const std::size_t kind = rng.below(10);
@@ -117,12 +129,13 @@ std::vector<RuinRecreate::Node> RuinRecreate::recreate(FleetPlan& plan, SearchRa
   // Where ranges leave destinations out, the higher priorities claim the
   // room first.
   const Objective& o = inst_.objective();
-  if (o.prioritised()) {
+  if (selective && o.prioritised()) {
     std::stable_sort(todo.begin(), todo.end(),
                      [&](Node a, Node b) { return o.priority(a) > o.priority(b); });
   }
   for (Node d : todo) {
-    const Position p = best_position(plan, d, &rng);
+    const Position p =
+        best_position(plan, d, &rng, !selective && o.kind() == ObjectiveKind::makespan);
     if (p.route == FleetPlan::kUnassigned) {
       left.push_back(d);
       continue;

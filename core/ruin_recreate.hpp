@@ -35,8 +35,13 @@ class RuinRecreate {
   /// returns them.
   std::vector<Node> ruin(FleetPlan& plan, SearchRandom& rng) const;
   /// Inserts every unassigned destination; returns the ones that found no
-  /// allowed position (left unassigned).
-  std::vector<Node> recreate(FleetPlan& plan, SearchRandom& rng) const;
+  /// allowed position (left unassigned). `selective`: the plan being
+  /// searched leaves destinations out, and the higher priorities go first
+  /// (they claim the room first). Otherwise (it serves everything, and only
+  /// steps that serve everything again are kept) the order ignores the
+  /// priorities, which would only bias the insertions, and under makespan
+  /// every idle vehicle is offered to every destination (see best_position).
+  std::vector<Node> recreate(FleetPlan& plan, SearchRandom& rng, bool selective = true) const;
 
   /// The cheapest allowed position for unassigned d: (route, slot, cost
   /// change), or route = kUnassigned when none is allowed. Nearby positions
@@ -46,7 +51,8 @@ class RuinRecreate {
     std::size_t slot = 0;
     double delta = 0.0;
   };
-  Position best_position(const FleetPlan& plan, Node d, SearchRandom* rng) const;
+  /// `idle`: also the start of every vehicle with an empty route.
+  Position best_position(const FleetPlan& plan, Node d, SearchRandom* rng, bool idle = false) const;
 
  private:
   const SearchInstance& inst_;

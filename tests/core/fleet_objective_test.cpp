@@ -5,11 +5,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "core/best_search.hpp"
 #include "core/error.hpp"
 #include "core/fleet_plan.hpp"
+#include "core/optimiser.hpp"
 #include "tests/oracle/fleet_objective.hpp"
 
 using namespace uavroute;
@@ -147,6 +149,73 @@ TEST_CASE("makespan spreads the work: every UAV of one base flies", "[fleet]") {
   p.objective = ObjectiveKind::total;  // the chapter's objective: one UAV flies it all
   const Solution t = best_search(p, o);
   REQUIRE(t.cost <= total_length(s.routes) + 1e-9);
+}
+
+TEST_CASE("makespan spreads the work: ten UAVs of one base all fly", "[fleet]") {
+  // Ten destinations evenly on a circle of 1 km around the base of ten
+  // UAVs: any UAV with two of them flies at least 2 · 1000 + 618 m, so the
+  // optimum (2,000 m, the round trip bound) gives each UAV one. The search
+  // starts with all of them on u0: more idle UAVs than the instance's
+  // nearest-vehicle lists hold (4, the same for every destination at a
+  // shared base), which must still be offered work.
+  std::vector<SearchVehicle> vehicles(10);
+  std::vector<Point> points;
+  for (int k = 0; k < 10; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 10.0;
+    points.push_back({1000.0 * std::cos(a), 1000.0 * std::sin(a)});
+  }
+  const SearchInstance inst(vehicles, points, Objective(ObjectiveKind::makespan));
+  StartPlan start;
+  start.routes.assign(10, {});
+  for (std::uint32_t d = 0; d < 10; ++d)
+    start.routes[0].push_back(d);
+  OptimiserOptions o;
+  o.time_limit = 0.0;
+  o.iterations = 2000;
+  const OptimiserResult r = optimise_plan(inst, start, o);
+  std::size_t flying = 0;
+  double longest = 0.0;
+  for (const Route& route : r.routes) {
+    flying += route.sequence.empty() ? 0 : 1;
+    longest = std::max(longest, route.length);
+  }
+  CHECK(flying == 10);
+  CHECK(longest == Approx(2000.0));
+}
+
+TEST_CASE("makespan with ranges: a plan whose low-priority stops decide the room", "[fleet]") {
+  // Three bases, ranges, priorities 1-3: the optimum moves the two western
+  // stops (priorities 2 and 1) to u1, whose range then has no room for d5
+  // (priority 3), which goes to the slow u2. Inserting by priority always
+  // put d5 into u1 first and left the western stops to u0 (1.39 × the
+  // optimum whatever the seed).
+  Problem p;
+  p.objective = ObjectiveKind::makespan;
+  const double uavs[3][4] = {{960, 812, 2.90, 2035}, {178, 357, 2.73, 1446}, {930, 10, 1.37, 2354}};
+  for (int k = 0; k < 3; ++k) {
+    Uav u{"u" + std::to_string(k), {uavs[k][0], uavs[k][1], 0.0}, 0.0, 0.0, std::nullopt};
+    u.speed = uavs[k][2];
+    u.max_length = uavs[k][3];
+    p.uavs.push_back(u);
+  }
+  const double dests[8][3] = {{93, 618, 2},  {81, 693, 1}, {641, 674, 1}, {844, 267, 1},
+                              {955, 615, 3}, {585, 24, 3}, {453, 233, 3}, {451, 212, 2}};
+  for (int i = 0; i < 8; ++i) {
+    Destination d{"d" + std::to_string(i), {dests[i][0], dests[i][1]}};
+    d.priority = static_cast<std::uint32_t>(dests[i][2]);
+    p.destinations.push_back(d);
+  }
+  const oracle::FleetOptimum opt =
+      oracle::exact_fleet_objective(oracle::fleet_case(p), p.objective);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    BestSearchOptions o;
+    o.time_limit = 0.0;
+    o.iterations = 500;
+    o.seed = seed;
+    const Solution s = best_search(p, o);
+    REQUIRE(check_plan(p, s) == Approx(opt.priority));
+    CHECK(s.cost <= 1.05 * opt.value);
+  }
 }
 
 TEST_CASE("ranges: a destination out of reach is unassigned, a short range flies home", "[fleet]") {
