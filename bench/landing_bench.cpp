@@ -38,6 +38,7 @@ double median(std::vector<double> v) {
 struct Run {
   double change_median, change_min, change_max, full_median;
   bool verified;
+  LandingCounts counts;
 };
 
 Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed) {
@@ -77,9 +78,14 @@ Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed) {
       if (f.units != mission.landing_forest().forest().units) std::abort();  // not the optimum
     }
   }
+  const LandingCounts counts = mission.landing_forest().counts();
   const VerifyReport r = mission.verify();
-  return {median(per_change), *std::min_element(per_change.begin(), per_change.end()),
-          *std::max_element(per_change.begin(), per_change.end()), median(full), r.ok};
+  return {median(per_change),
+          *std::min_element(per_change.begin(), per_change.end()),
+          *std::max_element(per_change.begin(), per_change.end()),
+          median(full),
+          r.ok,
+          counts};
 }
 
 }  // namespace
@@ -105,13 +111,13 @@ int main(int argc, char** argv) {
   std::printf(
       "live mission with landing sites: %zu destinations, %zu UAVs, %zu sites, %zu changes\n", n, m,
       m, changes);
-  std::printf("%-4s %12s %18s %12s %8s %s\n", "run", "change ms", "min-max", "full CF ms", "ratio",
-              "verify");
+  std::printf("%-4s %12s %18s %12s %8s %6s %6s %s\n", "run", "change ms", "min-max", "full CF ms",
+              "ratio", "local", "full", "verify");
   for (std::size_t r = 0; r < repeat; ++r) {
     const Run x = run(n, m, changes, static_cast<unsigned>(16 + r));
-    std::printf("%-4zu %12.2f %8.2f-%-9.2f %12.2f %7.1fx %s\n", r + 1, x.change_median,
+    std::printf("%-4zu %12.3f %8.3f-%-9.2f %12.2f %7.1fx %6zu %6zu %s\n", r + 1, x.change_median,
                 x.change_min, x.change_max, x.full_median, x.full_median / x.change_median,
-                x.verified ? "ok" : "FAILED");
+                x.counts.local, x.counts.repaired, x.verified ? "ok" : "FAILED");
   }
   return 0;
 }

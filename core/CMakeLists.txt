@@ -25,6 +25,8 @@ add_library(uavroute_core STATIC
   constrained_forest.cpp
   cf_geometry.cpp
   constrained_forest_repair.cpp
+  constrained_forest_local.cpp
+  cf_local_certificate.cpp
   degree_constrained_mst.cpp
   perfect_matching.cpp
   local_search.cpp

@@ -38,6 +38,17 @@ std::vector<Edge> cf_violations(const CfPoints& p, const std::vector<Edge>& fore
                                 const std::vector<std::int64_t>& w1, double scale,
                                 std::size_t limit, std::size_t& checked);
 
+/// Completes the certificate of `forest`, in which every edge but those of
+/// `fresh` (at most 8) carries a split that a previous certificate proved
+/// and the `fresh` ones are new (every other difference from that forest a
+/// removal): finds w1 on them against the pairs whose tree paths cross
+/// one. False when none exists, the forest is no common basis, or more
+/// than `max_sources` points lie below the new edges. `checked` counts the
+/// pairs examined.
+bool cf_split_new_edges(const CfPoints& p, const std::vector<Edge>& forest,
+                        std::vector<std::int64_t>& w1, const std::vector<std::size_t>& fresh,
+                        double scale, std::size_t max_sources, std::size_t& checked);
+
 /// The forest of a common basis of the candidates, with its split.
 ConstrainedForest cf_forest_of(const CfPoints& p, const std::vector<Edge>& cand,
                                const CommonBasis& basis, double scale);

@@ -48,6 +48,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/mst.hpp"
@@ -79,6 +80,9 @@ struct CfOptions {
   std::size_t max_rounds = 8;  // candidate enlargements before the complete graph
 };
 
+/// The local step constrained_forest_local took (none: it gave up).
+enum class CfLocal { none, leaf_added, hub_added, leaf_removed, reconnected };
+
 struct CfStats {
   std::size_t candidates = 0;     // candidate edges in the last round
   std::size_t rounds = 0;         // solves (1 + enlargements)
@@ -90,6 +94,7 @@ struct CfStats {
   std::size_t repairs = 0;        // potentials recomputed by Bellman–Ford (last round)
   std::size_t pairs_checked = 0;  // pairs the certificate examined (last round)
   bool warm = false;              // repair: the repaired forest was proven optimal as it was
+  CfLocal local = CfLocal::none;  // constrained_forest_local: the step that was proven
 };
 
 /// The largest instance (depots + terminals + destinations) accepted.
@@ -123,6 +128,27 @@ ConstrainedForest constrained_forest_repair(const CfPoints& points, const Constr
                                             const std::vector<VertexId>& previous_of,
                                             const CfOptions& options = {},
                                             CfStats* stats = nullptr);
+
+/// The local step after one destination was added to or removed from the
+/// instance of `before` (previous_of as for constrained_forest_repair; the
+/// depots, the terminals and the integer scale unchanged). Added: hung from
+/// its nearest point, else joined to more of its nearest points of the same
+/// tree where that makes the tree lighter (Chin–Houck); removed as a leaf:
+/// its edge dropped; removed with two
+/// edges: the two pieces joined again by their lightest pair (a piece with
+/// neither depot nor terminal joins whatever is nearest). Every other edge
+/// keeps its split, and the new edges get splits proven against exactly
+/// the pairs whose tree paths cross one — the other pairs' paths and splits are
+/// those `before` certified (docs/incremental.md, "The local certificate").
+/// O(N) to renumber and to place the edge, O(S · N) for the certificate
+/// with S the points below the new edges (x alone for an added leaf).
+/// nullopt when the change is not of this kind, the step's forest is not
+/// provably optimal, or S is too large to be local: the caller repairs in
+/// full. The result is then exactly what constrained_forest proves optimal.
+std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points,
+                                                          const ConstrainedForest& before,
+                                                          const std::vector<VertexId>& previous_of,
+                                                          CfStats* stats = nullptr);
 
 struct CfCheck {
   bool ok = false;               // a constrained forest, and the certificate holds

@@ -70,14 +70,72 @@ void LandingForest::update(LandingInstance next, CfStats* stats) {
   if (!empty() && next == instance_) return;  // nothing the forest depends on changed
   if (empty()) {
     forest_ = constrained_forest(next.points, {}, stats);
+    ++counts_.solved;
   } else {
-    forest_ = constrained_forest_repair(next.points, forest_, previous_points(instance_, next), {},
-                                        stats);
+    // One destination added or removed: the local step, proven on the pairs
+    // it can affect; anything else (or a step it cannot prove): the repair.
+    const std::vector<VertexId> previous = previous_points(instance_, next);
+    if (auto f = constrained_forest_local(next.points, forest_, previous, stats)) {
+      forest_ = std::move(*f);
+      ++counts_.local;
+    } else {
+      forest_ = constrained_forest_repair(next.points, forest_, previous, {}, stats);
+      ++counts_.repaired;
+    }
   }
   instance_ = std::move(next);
 }
 
+bool TreeSignature::operator==(const TreeSignature& o) const {
+  return edges == o.edges && site == o.site && pose.x == o.pose.x && pose.y == o.pose.y &&
+         pose.heading == o.pose.heading && radius == o.radius;
+}
+
+std::vector<char> LandingForest::stale_routes(const std::vector<const Uav*>& uavs) {
+  const std::size_t m = instance_.depot_keys.size();
+  std::vector<char> stale(m, 1);
+  if (empty() || uavs.size() != m) {
+    flown_.clear();
+    return stale;
+  }
+  // Keys tagged by kind (depot, site, destination) so that they cannot clash.
+  auto key = [&](VertexId v) -> std::uint64_t {
+    if (v < m) return instance_.depot_keys[v];
+    if (v < 2 * m) return (std::uint64_t{1} << 62) | instance_.terminal_keys[v - m];
+    return (std::uint64_t{2} << 62) | instance_.destination_keys[v - 2 * m];
+  };
+  // Each vertex's tree, by its depot.
+  const auto adj = landing_adjacency(instance_.points, forest_);
+  std::vector<std::size_t> tree(adj.size(), m);
+  for (std::size_t d = 0; d < m; ++d) {
+    std::vector<VertexId> stack{d};
+    tree[d] = d;
+    while (!stack.empty()) {
+      const VertexId v = stack.back();
+      stack.pop_back();
+      for (VertexId w : adj[v]) {
+        if (tree[w] == m) tree[w] = d, stack.push_back(w);
+      }
+    }
+  }
+  std::vector<TreeSignature> now(m);
+  for (const Edge& e : forest_.edges) {
+    const std::uint64_t a = key(e.u), b = key(e.v);
+    now[tree[e.u]].edges.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  for (std::size_t d = 0; d < m; ++d) {
+    std::sort(now[d].edges.begin(), now[d].edges.end());
+    now[d].site = instance_.terminal_keys[forest_.terminal_of[d]];
+    now[d].pose = uavs[d]->pose;
+    now[d].radius = uavs[d]->turn_radius;
+    stale[d] = static_cast<char>(flown_.size() != m || !(flown_[d] == now[d]));
+  }
+  flown_ = std::move(now);
+  return stale;
+}
+
 void LandingForest::rekey(const std::function<VertexId(VertexId)>& fresh) {
+  flown_.clear();  // signatures name the old keys: every route counts as stale once
   for (VertexId& k : instance_.depot_keys)
     k = fresh(k);
   for (VertexId& k : instance_.destination_keys)
@@ -96,6 +154,62 @@ std::uint64_t LandingForest::terminal_key(std::size_t depot) const {
 std::vector<Route> landing_routes(const Problem& problem, const ConstrainedForest& forest) {
   if (problem.uavs.empty()) return {};
   return cf_routes(problem, forest, true);
+}
+
+std::vector<std::vector<VertexId>> landing_adjacency(const CfPoints& points,
+                                                     const ConstrainedForest& forest) {
+  std::vector<std::vector<VertexId>> adj(points.size());
+  for (const Edge& e : forest.edges)
+    adj[e.u].push_back(e.v), adj[e.v].push_back(e.u);
+  return adj;
+}
+
+Route landing_route(const Uav& uav, const CfPoints& points, const ConstrainedForest& forest,
+                    const std::vector<std::vector<VertexId>>& adjacency, std::size_t depot) {
+  // The tree alone as an instance of one depot: its vertices renumbered in
+  // their order (depot, terminal, destinations ascending), so its edges keep
+  // their order and cf_routes walks the tree exactly as it would in the
+  // whole forest.
+  const std::size_t m = points.depots.size();
+  std::vector<VertexId> members{static_cast<VertexId>(depot)};
+  std::vector<char> seen(points.size(), 0);
+  seen[depot] = 1;
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    for (VertexId w : adjacency[members[i]]) {
+      if (!seen[w]) seen[w] = 1, members.push_back(w);
+    }
+  }
+  std::sort(members.begin(), members.end());
+  std::map<VertexId, VertexId> local;
+  Problem sub;
+  sub.uavs.push_back(uav);
+  std::vector<std::size_t> dest_of;  // sub destination → instance destination
+  for (VertexId v : members) {
+    if (v < m) {
+      local[v] = 0;
+    } else if (v < 2 * m) {
+      local[v] = 1;
+      sub.terminals.push_back({{}, points.terminals[v - m]});
+    } else {
+      local[v] = static_cast<VertexId>(2 + dest_of.size());
+      dest_of.push_back(v - 2 * m);
+      sub.destinations.push_back({{}, points.destinations[v - 2 * m], 1});
+    }
+  }
+  ConstrainedForest tree;
+  for (const Edge& e : forest.edges) {
+    if (seen[e.u]) tree.edges.push_back(Edge{local[e.u], local[e.v], e.w});
+  }
+  tree.terminal_of = {0};
+  Route r = cf_routes(sub, tree, true).front();
+  for (std::size_t& d : r.sequence)
+    d = dest_of[d];
+  for (Leg& l : r.legs) {
+    if (l.to != Leg::kEnd) l.to = dest_of[l.to];
+  }
+  r.uav = depot;
+  r.terminal = forest.terminal_of[depot];
+  return r;
 }
 
 }  // namespace uavroute

@@ -36,6 +36,24 @@ struct LandingInstance {
   bool operator==(const LandingInstance& o) const;
 };
 
+/// How the forest reached each instance (landing_bench and the tests read it).
+struct LandingCounts {
+  std::size_t local = 0;     // constrained_forest_local proved its step
+  std::size_t repaired = 0;  // constrained_forest_repair (kept, or solved again)
+  std::size_t solved = 0;    // a first solve
+};
+
+/// What one UAV's fallback route was flown from: its tree's edges (the
+/// points' keys, tagged by kind), its site, its pose and radius. A route
+/// whose signature is unchanged is the one flying it again would give.
+struct TreeSignature {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> edges;  // sorted
+  std::uint64_t site = 0;
+  Pose pose{};
+  double radius = 0.0;
+  bool operator==(const TreeSignature& o) const;
+};
+
 class LandingForest {
  public:
   /// Brings the forest to `next`: nothing when it is the instance already
@@ -47,7 +65,16 @@ class LandingForest {
   /// The mission renumbered its vertices (monotonically): the keys follow.
   void rekey(const std::function<VertexId(VertexId)>& fresh);
   /// Replaces the held forest (verify's rebuilt one).
-  void replace(ConstrainedForest forest) { forest_ = std::move(forest); }
+  void replace(ConstrainedForest forest) {
+    forest_ = std::move(forest);
+    flown_.clear();
+  }
+  /// Per UAV of the instance (`uavs` in its depot order, at their latest
+  /// poses): whether its fallback route must be flown again — its tree,
+  /// site, pose or radius differ from when this was last asked. Records
+  /// the current signatures. O(N).
+  std::vector<char> stale_routes(const std::vector<const Uav*>& uavs);
+  const LandingCounts& counts() const { return counts_; }
 
   const LandingInstance& instance() const { return instance_; }
   const ConstrainedForest& forest() const { return forest_; }
@@ -60,6 +87,8 @@ class LandingForest {
  private:
   LandingInstance instance_;
   ConstrainedForest forest_;
+  std::vector<TreeSignature> flown_;  // per depot, as of the last stale_routes
+  LandingCounts counts_;
 };
 
 /// CF's routes on the forest of `instance`, flown from the UAVs of
@@ -67,5 +96,15 @@ class LandingForest {
 /// destinations and terminals parallel the instance's). Sequences and legs
 /// carry destination indices of the instance.
 std::vector<Route> landing_routes(const Problem& problem, const ConstrainedForest& forest);
+
+/// CF's route of depot `depot` alone, flown from `uav`: the route
+/// landing_routes flies for it (the same tree walked in the same order),
+/// at the cost of its tree rather than of the whole forest. `adjacency` is
+/// the forest's (landing_adjacency). Destination indices of the instance.
+Route landing_route(const Uav& uav, const CfPoints& points, const ConstrainedForest& forest,
+                    const std::vector<std::vector<VertexId>>& adjacency, std::size_t depot);
+/// Per vertex of the instance, its neighbours in the forest.
+std::vector<std::vector<VertexId>> landing_adjacency(const CfPoints& points,
+                                                     const ConstrainedForest& forest);
 
 }  // namespace uavroute

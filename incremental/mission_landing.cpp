@@ -17,6 +17,19 @@ Pose site_pose(const Terminal& t) {
   return {t.at.x, t.at.y, 0.0};  // a route's last leg arrives with a free heading
 }
 
+// A CF route of the instance as a UAV's fallback, in the mission's vertices.
+MvaRoute as_fallback(const Route& r, const LandingInstance& inst) {
+  MvaRoute f;
+  for (std::size_t d : r.sequence)
+    f.sequence.push_back(inst.destination_keys[d]);
+  for (Leg l : r.legs) {
+    l.to = l.to == Leg::kEnd ? kNoVertex : inst.destination_keys[l.to];
+    f.legs.push_back(l);
+  }
+  f.length = r.length;
+  return f;
+}
+
 }  // namespace
 
 bool Mission::has_terminal(const std::string& id) const {
@@ -113,17 +126,8 @@ Problem Mission::landing_problem() const {
 std::vector<MvaRoute> Mission::landing_fallbacks() const {
   const LandingInstance& inst = landing_forest_.instance();
   std::vector<MvaRoute> out;
-  for (Route& r : landing_routes(landing_problem(), landing_forest_.forest())) {
-    MvaRoute f;
-    for (std::size_t d : r.sequence)
-      f.sequence.push_back(inst.destination_keys[d]);
-    for (Leg l : r.legs) {
-      l.to = l.to == Leg::kEnd ? kNoVertex : inst.destination_keys[l.to];
-      f.legs.push_back(l);
-    }
-    f.length = r.length;
-    out.push_back(std::move(f));
-  }
+  for (const Route& r : landing_routes(landing_problem(), landing_forest_.forest()))
+    out.push_back(as_fallback(r, inst));
   return out;
 }
 
@@ -150,7 +154,11 @@ void Mission::landing_refresh(std::vector<std::string>& changed) {
   }
   landing_forest_.update(std::move(next));
   if (landing_forest_.empty()) return;
-  std::vector<MvaRoute> fallbacks = landing_fallbacks();
+  // Only the UAVs whose tree, site, pose or radius changed fly their
+  // fallback again; the others' CF routes are what flying them would give.
+  std::vector<const Uav*> uavs;
+  for (const std::string& id : uav_order_)
+    uavs.push_back(&uav_by_id_.at(id).uav);
   bool moved = false;
   for (std::size_t i = 0; i < uav_order_.size(); ++i) {
     UavState& u = uav_by_id_.at(uav_order_[i]);
@@ -169,7 +177,15 @@ void Mission::landing_refresh(std::vector<std::string>& changed) {
       changed.push_back(u.uav.id);
       moved = true;
     }
-    u.mva = std::move(fallbacks[i]);
+  }
+  const std::vector<char> stale = landing_forest_.stale_routes(uavs);
+  const LandingInstance& inst = landing_forest_.instance();
+  const auto adjacency = landing_adjacency(inst.points, landing_forest_.forest());
+  for (std::size_t i = 0; i < uav_order_.size(); ++i) {
+    if (!stale[i]) continue;
+    UavState& u = uav_by_id_.at(uav_order_[i]);
+    u.mva = as_fallback(landing_route(u.uav, inst.points, landing_forest_.forest(), adjacency, i),
+                        inst);
   }
   if (moved) ++epoch_;  // an optimised plan for the old ends applies no more
 }

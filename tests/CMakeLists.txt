@@ -42,6 +42,7 @@ add_executable(uavroute_tests
   core/leg_geometry_test.cpp
   incremental/forest_test.cpp
   incremental/landing_test.cpp
+  incremental/landing_local_test.cpp
   incremental/mission_test.cpp
   incremental/plan_test.cpp
   server/service_test.cpp

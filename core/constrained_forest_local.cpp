@@ -1,0 +1,276 @@
+// constrained_forest_local: one destination added or removed, the forest
+// repaired where the change happened and certified against the pairs the
+// change can have affected (docs/incremental.md, "The local certificate").
+#include <algorithm>
+#include <numeric>
+
+#include "core/cf_internal.hpp"
+#include "core/constrained_forest.hpp"
+#include "core/geometry.hpp"
+
+namespace uavroute {
+
+namespace {
+
+using detail::cf_find;
+
+// The sources the local certificate may take (points below the new edge in
+// either tree) before the change counts as not local.
+constexpr std::size_t kMaxSources = 256;
+// The nearest points an added destination may connect to.
+constexpr std::size_t kHubCandidates = 8;
+constexpr std::size_t kNoEdge = static_cast<std::size_t>(-1);
+
+struct Change {
+  bool insert = false;
+  VertexId vertex = kNoVertex;   // added (new numbering) or removed (old numbering)
+  std::vector<VertexId> now_of;  // old vertex → new vertex (kNoVertex: removed)
+};
+
+// One destination added or removed, everything else where it was: the
+// change, or nothing when it is another kind of change.
+std::optional<Change> one_destination(const CfPoints& points, const ConstrainedForest& before,
+                                      const std::vector<VertexId>& previous_of) {
+  const std::size_t m = points.depots.size(), nv = points.size();
+  if (before.terminal_of.size() != m || before.w1.size() != before.edges.size() ||
+      previous_of.size() != nv) {
+    return std::nullopt;
+  }
+  const std::size_t old_nv = before.edges.size() + m;
+  Change c;
+  c.now_of.assign(old_nv, kNoVertex);
+  for (VertexId v = 0; v < 2 * m; ++v) {
+    if (previous_of[v] != v) return std::nullopt;
+    c.now_of[v] = v;
+  }
+  VertexId last = 2 * m;  // destinations keep their order
+  std::size_t mapped = 0;
+  for (VertexId v = 2 * m; v < nv; ++v) {
+    const VertexId o = previous_of[v];
+    if (o == kNoVertex) {
+      if (c.vertex != kNoVertex) return std::nullopt;
+      c.vertex = v;
+      continue;
+    }
+    if (o < last || o >= old_nv || (mapped > 0 && o == last)) return std::nullopt;
+    c.now_of[o] = v, last = o, ++mapped;
+  }
+  if (nv == old_nv + 1 && c.vertex != kNoVertex && mapped + 2 * m == old_nv) {
+    c.insert = true;
+    return c;
+  }
+  if (nv + 1 == old_nv && c.vertex == kNoVertex && mapped + 2 * m == nv) {
+    for (VertexId o = 2 * m; o < old_nv; ++o) {
+      if (c.now_of[o] == kNoVertex) c.vertex = o;
+    }
+    return c;
+  }
+  return std::nullopt;
+}
+
+// The forest of edges `edges` with splits `w1`, sorted, summed, with each
+// depot's terminal.
+ConstrainedForest finish(const CfPoints& p, std::vector<Edge> edges, std::vector<std::int64_t> w1,
+                         double scale) {
+  std::vector<std::size_t> order(edges.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t x, std::size_t y) { return edge_less(edges[x], edges[y]); });
+  ConstrainedForest f;
+  f.scale = scale;
+  for (std::size_t i : order) {
+    f.edges.push_back(edges[i]);
+    f.w1.push_back(w1[i]);
+    f.weight += edges[i].w;
+    f.units += cf_units(p.at(edges[i].u), p.at(edges[i].v), scale);
+  }
+  const std::size_t m = p.depots.size();
+  std::vector<std::size_t> parent(p.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  for (const Edge& e : f.edges)
+    parent[cf_find(parent, e.u)] = cf_find(parent, e.v);
+  std::vector<std::size_t> terminal_at(p.size(), 0);
+  for (std::size_t t = 0; t < m; ++t)
+    terminal_at[cf_find(parent, m + t)] = t;
+  for (std::size_t d = 0; d < m; ++d)
+    f.terminal_of.push_back(terminal_at[cf_find(parent, d)]);
+  return f;
+}
+
+// The vertices reached from `from` over `adj` (a forest's adjacency).
+std::vector<char> piece_of(const std::vector<std::vector<VertexId>>& adj, VertexId from) {
+  std::vector<char> in(adj.size(), 0);
+  std::vector<VertexId> stack{from};
+  in[from] = 1;
+  while (!stack.empty()) {
+    const VertexId v = stack.back();
+    stack.pop_back();
+    for (VertexId w : adj[v]) {
+      if (!in[w]) in[w] = 1, stack.push_back(w);
+    }
+  }
+  return in;
+}
+
+// The lightest pair with one end in `from` and the other in `to` (ties by
+// edge_less): the edge that joins two pieces again.
+Edge lightest_between(const CfPoints& p, const std::vector<char>& from,
+                      const std::vector<char>& to) {
+  std::vector<VertexId> as, bs;
+  for (VertexId v = 0; v < p.size(); ++v) {
+    if (from[v]) as.push_back(v);
+    if (to[v]) bs.push_back(v);
+  }
+  Edge best{kNoVertex, kNoVertex, 0.0};
+  double best2 = 0.0;
+  for (VertexId a : as) {
+    const Point pa = p.at(a);
+    for (VertexId b : bs) {
+      const double d2 = squared_distance(pa, p.at(b));
+      if (best.u != kNoVertex && d2 > best2) continue;
+      if (detail::cf_loop(p, a, b)) continue;
+      const Edge e = make_edge(a, b, distance(pa, p.at(b)));
+      if (best.u == kNoVertex || edge_less(e, best)) best = e, best2 = d2;
+    }
+  }
+  return best;
+}
+
+// x hung as a leaf did not certify: x may be a better way between points of
+// its tree. Its nearest points in turn, as Chin and Houck insert into a
+// spanning tree: the edge to z joins when it is lighter than the heaviest
+// edge on the tree path from x to z, which leaves (points of other trees
+// are left to the full repair). Returns the indices of x's edges.
+std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, std::vector<Edge>& edges,
+                                   std::vector<std::int64_t>& w1) {
+  std::vector<Edge> near;
+  for (VertexId v = 0; v < p.size(); ++v) {
+    if (v != x) near.push_back(make_edge(x, v, distance(p.at(x), p.at(v))));
+  }
+  const std::size_t k = std::min<std::size_t>(kHubCandidates, near.size());
+  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end(),
+                    edge_less);
+  for (std::size_t c = 1; c < k; ++c) {
+    const VertexId z = near[c].u == x ? near[c].v : near[c].u;
+    std::vector<std::vector<std::pair<VertexId, std::size_t>>> adj(p.size());
+    for (std::size_t i = 0; i < edges.size(); ++i)
+      adj[edges[i].u].emplace_back(edges[i].v, i), adj[edges[i].v].emplace_back(edges[i].u, i);
+    std::vector<std::size_t> via(p.size(), kNoEdge);
+    std::vector<char> seen(p.size(), 0);
+    std::vector<VertexId> stack{x};
+    seen[x] = 1;
+    while (!stack.empty() && !seen[z]) {
+      const VertexId v = stack.back();
+      stack.pop_back();
+      for (const auto& [w, id] : adj[v]) {
+        if (!seen[w]) seen[w] = 1, via[w] = id, stack.push_back(w);
+      }
+    }
+    if (!seen[z]) continue;  // another tree
+    std::size_t heaviest = kNoEdge;
+    for (VertexId v = z; v != x;) {
+      const std::size_t id = via[v];
+      if (heaviest == kNoEdge || edge_less(edges[heaviest], edges[id])) heaviest = id;
+      v = edges[id].u == v ? edges[id].v : edges[id].u;
+    }
+    if (!edge_less(near[c], edges[heaviest])) continue;
+    edges[heaviest] = near[c], w1[heaviest] = 0;
+  }
+  std::vector<std::size_t> at_x;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    if (edges[i].u == x || edges[i].v == x) at_x.push_back(i);
+  }
+  return at_x;
+}
+
+}  // namespace
+
+std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points,
+                                                          const ConstrainedForest& before,
+                                                          const std::vector<VertexId>& previous_of,
+                                                          CfStats* stats) {
+  detail::check_cf_points(points);
+  CfStats local;
+  CfStats& st = stats ? *stats : local;
+  st = {};
+  const double scale = cf_scale(points);
+  if (scale != before.scale) return std::nullopt;  // every integer weight changes
+  const auto change = one_destination(points, before, previous_of);
+  if (!change) return std::nullopt;
+  // The previous edges in the new numbering, with their splits.
+  std::vector<Edge> edges;
+  std::vector<std::int64_t> w1;
+  std::vector<VertexId> around;  // the removed vertex's neighbours (new numbering)
+  for (std::size_t i = 0; i < before.edges.size(); ++i) {
+    const Edge& e = before.edges[i];
+    const VertexId a = change->now_of[e.u], b = change->now_of[e.v];
+    if (a == kNoVertex || b == kNoVertex) {
+      around.push_back(a == kNoVertex ? b : a);
+      continue;
+    }
+    edges.push_back(Edge{a, b, e.w}), w1.push_back(before.w1[i]);
+  }
+  const std::size_t m = points.depots.size();
+  Edge fresh;
+  if (change->insert) {
+    // Added: hung from its nearest point (a leaf), the one way every pair at
+    // it can be certified with a leaf (its edge lies on both its paths).
+    const VertexId x = change->vertex;
+    fresh = Edge{kNoVertex, kNoVertex, 0.0};
+    for (VertexId v = 0; v < points.size(); ++v) {
+      if (v == x) continue;
+      const Edge e = make_edge(x, v, distance(points.at(x), points.at(v)));
+      if (fresh.u == kNoVertex || edge_less(e, fresh)) fresh = e;
+    }
+    st.local = CfLocal::leaf_added;
+  } else if (around.size() == 1) {
+    // A leaf removed: every remaining pair keeps its paths and splits.
+    st.local = CfLocal::leaf_removed;
+    return finish(points, std::move(edges), std::move(w1), scale);
+  } else if (around.size() == 2) {
+    // Its tree falls in two pieces: one with the depot and one with the
+    // terminal join again by their lightest pair; a piece with neither
+    // joins whatever is nearest to it.
+    std::vector<std::vector<VertexId>> adj(points.size());
+    for (const Edge& e : edges)
+      adj[e.u].push_back(e.v), adj[e.v].push_back(e.u);
+    std::vector<char> pa = piece_of(adj, around[0]), pb = piece_of(adj, around[1]);
+    auto holds = [&](const std::vector<char>& piece, std::size_t first) {
+      for (std::size_t i = first; i < first + m; ++i) {
+        if (piece[i]) return true;
+      }
+      return false;
+    };
+    const bool a_full = holds(pa, 0) && holds(pa, m), b_full = holds(pb, 0) && holds(pb, m);
+    if (a_full || b_full) {
+      std::vector<char>& lone = a_full ? pb : pa;
+      std::vector<char> rest(points.size());
+      for (VertexId v = 0; v < points.size(); ++v)
+        rest[v] = static_cast<char>(!lone[v]);
+      fresh = lightest_between(points, lone, rest);
+    } else {
+      fresh = lightest_between(points, pa, pb);
+    }
+    st.local = CfLocal::reconnected;
+  } else {
+    return std::nullopt;  // a vertex of degree 3 or more: the full repair
+  }
+  if (fresh.u == kNoVertex) return std::nullopt;
+  edges.push_back(fresh), w1.push_back(0);
+  if (detail::cf_split_new_edges(points, edges, w1, {edges.size() - 1}, scale, kMaxSources,
+                                 st.pairs_checked)) {
+    return finish(points, std::move(edges), std::move(w1), scale);
+  }
+  if (change->insert) {
+    const std::vector<std::size_t> at_x = hub_swaps(points, change->vertex, edges, w1);
+    if (at_x.size() > 1 &&
+        detail::cf_split_new_edges(points, edges, w1, at_x, scale, kMaxSources, st.pairs_checked)) {
+      st.local = CfLocal::hub_added;
+      return finish(points, std::move(edges), std::move(w1), scale);
+    }
+  }
+  st.local = CfLocal::none;
+  return std::nullopt;
+}
+
+}  // namespace uavroute
