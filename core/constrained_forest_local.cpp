@@ -20,6 +20,9 @@ constexpr std::size_t kMaxSources = 256;
 // The nearest points an added destination may connect to.
 constexpr std::size_t kHubCandidates = 8;
 constexpr std::size_t kNoEdge = static_cast<std::size_t>(-1);
+// Rounds of freeing old splits, and the most edges free at once.
+constexpr std::size_t kFreeRounds = 6;
+constexpr std::size_t kMaxFree = 16;
 
 struct Change {
   bool insert = false;
@@ -183,6 +186,27 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, std::vector<Ed
   return at_x;
 }
 
+// The new edges' splits, and where the old splits beside them make a pair
+// fail, those old edges' splits too (a few rounds, each freeing the edges
+// that carried the failing pair's maxima). Each round is the exact local
+// certificate of its own set of free edges.
+bool certify(const CfPoints& p, const detail::CfLocalGeometry& g, const std::vector<Edge>& edges,
+             std::vector<std::int64_t>& w1, std::vector<std::size_t> fresh, double scale,
+             std::size_t& checked) {
+  for (std::size_t round = 0; round < kFreeRounds; ++round) {
+    std::vector<std::size_t> blame;
+    if (detail::cf_split_new_edges(p, g, edges, w1, fresh, scale, kMaxSources, checked, &blame)) {
+      return true;
+    }
+    std::size_t grew = 0;
+    for (std::size_t id : blame) {
+      if (std::find(fresh.begin(), fresh.end(), id) == fresh.end()) fresh.push_back(id), ++grew;
+    }
+    if (grew == 0 || fresh.size() > kMaxFree) return false;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points,
@@ -257,14 +281,13 @@ std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points
   }
   if (fresh.u == kNoVertex) return std::nullopt;
   edges.push_back(fresh), w1.push_back(0);
-  if (detail::cf_split_new_edges(points, edges, w1, {edges.size() - 1}, scale, kMaxSources,
-                                 st.pairs_checked)) {
+  const detail::CfLocalGeometry geometry(points);
+  if (certify(points, geometry, edges, w1, {edges.size() - 1}, scale, st.pairs_checked)) {
     return finish(points, std::move(edges), std::move(w1), scale);
   }
   if (change->insert) {
     const std::vector<std::size_t> at_x = hub_swaps(points, change->vertex, edges, w1);
-    if (at_x.size() > 1 &&
-        detail::cf_split_new_edges(points, edges, w1, at_x, scale, kMaxSources, st.pairs_checked)) {
+    if (at_x.size() > 1 && certify(points, geometry, edges, w1, at_x, scale, st.pairs_checked)) {
       st.local = CfLocal::hub_added;
       return finish(points, std::move(edges), std::move(w1), scale);
     }
