@@ -2,13 +2,18 @@
 // incremental certificate (constrained_forest_repair inside Mission, with
 // CF's fallback routes and the plan's repair) against a full CF solve of
 // the same state, measured in the same run.
-//   build/bin/landing_bench [--destinations N] [--uavs M] [--changes C] [--repeat R]
+//   build/bin/landing_bench [--destinations N] [--uavs M] [--changes C] [--repeat R] [--trace]
 // Defaults: 1,000 destinations, 10 UAVs and 10 landing sites uniform in a
 // square of side 100·√N m; C = 60 changes, alternately a destination added
 // and one removed. Each run (R, default 3, one seed each) prints the median
-// and min–max of the per-change wall time, the median of a full solve
-// (constrained_forest from scratch on the state after every 10th change),
-// their ratio, and how many repairs kept the repaired forest.
+// and min–max of the per-change wall time (Mission::apply: validation,
+// the certificate, CF's fallback routes, the plan's repair), the median of
+// the certificate alone (a second LandingForest brought to the mission's
+// instance after each change), the median of a full solve
+// (constrained_forest from scratch on the state after every 10th change,
+// checked to have the same integer weight), the ratios of the full solve
+// to both, and how many changes the local step proved; --trace prints
+// every change's times and path.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,12 +41,12 @@ double median(std::vector<double> v) {
 }
 
 struct Run {
-  double change_median, change_min, change_max, full_median;
+  double change_median, change_min, change_max, certificate_median, full_median;
   bool verified;
-  LandingCounts counts;
+  std::size_t local;  // changes the local step proved
 };
 
-Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed) {
+Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed, bool trace) {
   std::mt19937_64 rng(seed);
   const double side = 100.0 * std::sqrt(static_cast<double>(n));
   std::uniform_real_distribution<double> u(0.0, side);
@@ -58,9 +63,15 @@ Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed) {
     c.destinations.push_back({"d" + std::to_string(i), {u(rng), u(rng)}});
   Mission mission;
   mission.apply(c);
-  std::vector<double> per_change, full;
+  // The certificate alone: a second LandingForest given the mission's
+  // instance after every change, timed (the same work the mission's does).
+  LandingForest shadow;
+  shadow.update(mission.landing_forest().instance());
+  std::vector<double> per_change, certificate, full;
+  const std::size_t local_at_start = mission.landing_forest().counts().local;
   std::size_t next = n;
   for (std::size_t k = 0; k < changes; ++k) {
+    const std::size_t local_before = mission.landing_forest().counts().local;
     const auto t0 = Clock::now();
     if (k % 2 == 0) {
       mission.add_destinations({{"d" + std::to_string(next++), {u(rng), u(rng)}}});
@@ -71,6 +82,16 @@ Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed) {
           {mission.has_destination(id) ? id : "d" + std::to_string(next - 1)});
     }
     per_change.push_back(ms(t0));
+    LandingInstance instance = mission.landing_forest().instance();
+    const auto t2 = Clock::now();
+    shadow.update(std::move(instance));
+    certificate.push_back(ms(t2));
+    if (shadow.forest().units != mission.landing_forest().forest().units) std::abort();
+    if (trace) {
+      const LandingCounts& now = mission.landing_forest().counts();
+      std::printf("  change %zu: %.3f ms, certificate %.3f ms (%s)\n", k, per_change.back(),
+                  certificate.back(), now.local > local_before ? "local" : "full");
+    }
     if (k % 10 == 9) {
       const auto t1 = Clock::now();
       const ConstrainedForest f = constrained_forest(mission.landing_forest().instance().points);
@@ -78,23 +99,33 @@ Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed) {
       if (f.units != mission.landing_forest().forest().units) std::abort();  // not the optimum
     }
   }
-  const LandingCounts counts = mission.landing_forest().counts();
+  const std::size_t local = mission.landing_forest().counts().local - local_at_start;
   const VerifyReport r = mission.verify();
   return {median(per_change),
           *std::min_element(per_change.begin(), per_change.end()),
           *std::max_element(per_change.begin(), per_change.end()),
+          median(certificate),
           median(full),
           r.ok,
-          counts};
+          local};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t n = 1000, m = 10, changes = 60, repeat = 3;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    const auto v = static_cast<std::size_t>(std::strtoull(argv[i + 1], nullptr, 10));
+  bool trace = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--trace") {
+      trace = true;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "option %s needs a value\n", argv[i]);
+      return 2;
+    }
+    const std::string a = argv[i++];
+    const auto v = static_cast<std::size_t>(std::strtoull(argv[i], nullptr, 10));
     if (a == "--destinations")
       n = v;
     else if (a == "--uavs")
@@ -111,13 +142,14 @@ int main(int argc, char** argv) {
   std::printf(
       "live mission with landing sites: %zu destinations, %zu UAVs, %zu sites, %zu changes\n", n, m,
       m, changes);
-  std::printf("%-4s %12s %18s %12s %8s %6s %6s %s\n", "run", "change ms", "min-max", "full CF ms",
-              "ratio", "local", "full", "verify");
+  std::printf("%-4s %10s %18s %8s %10s %8s %8s %6s %s\n", "run", "change ms", "min-max", "cert ms",
+              "full CF ms", "ratio", "cert x", "local", "verify");
   for (std::size_t r = 0; r < repeat; ++r) {
-    const Run x = run(n, m, changes, static_cast<unsigned>(16 + r));
-    std::printf("%-4zu %12.3f %8.3f-%-9.2f %12.2f %7.1fx %6zu %6zu %s\n", r + 1, x.change_median,
-                x.change_min, x.change_max, x.full_median, x.full_median / x.change_median,
-                x.counts.local, x.counts.repaired, x.verified ? "ok" : "FAILED");
+    const Run x = run(n, m, changes, static_cast<unsigned>(16 + r), trace);
+    std::printf("%-4zu %10.3f %8.3f-%-9.2f %8.3f %10.2f %7.1fx %7.1fx %3zu/%-3zu %s\n", r + 1,
+                x.change_median, x.change_min, x.change_max, x.certificate_median, x.full_median,
+                x.full_median / x.change_median, x.full_median / x.certificate_median, x.local,
+                changes, x.verified ? "ok" : "FAILED");
   }
   return 0;
 }

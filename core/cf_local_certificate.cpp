@@ -269,6 +269,7 @@ bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& g,
     top1 = std::max(top1, root1.value[c]);
   for (std::size_t c : root2.visited)
     top2 = std::max(top2, root2.value[c]);
+  const auto all = static_cast<Mask>((1u << k) - 1);
   std::vector<VertexId> sources;
   for (VertexId v = 0; v < nv; ++v) {
     if (source[v]) sources.push_back(v);
@@ -281,9 +282,14 @@ bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& g,
     maxima_beside(f2, k2, 0, w2, bit, max2, stack);
     ++tick;
     // False when the pair (a, b) fails whatever the splits.
+    // No pair from a matters at or beyond this weight (every maximum is at
+    // most top1, top2; every new edge possibly on either path).
+    const double far = static_cast<double>(splits.matters(top1, top2, all, all, wr)) + 1.0;
+    const double far2 = far * far;
     auto consider = [&](VertexId b) {
       if (done[b] == tick) return true;
       done[b] = tick;
+      if (squared_distance(at[a], at[b]) * scale2 >= far2) return true;
       if (b == a || (source[b] && b < a) || cf_loop(p, a, b)) return true;
       const std::size_t c1 = mats.m1.klass[b], c2 = mats.m2.klass[b];
       const PathMax q1 = path_max(max1, root1, k1, c1), q2 = path_max(max2, root2, k2, c2);

@@ -139,6 +139,64 @@ Edge lightest_between(const CfPoints& p, const std::vector<char>& from,
   return best;
 }
 
+// A removed vertex's tree in pieces (one per neighbour in `around`):
+// Kruskal over the pieces' lightest pairs, each piece also offered its
+// lightest pair to a point of another tree when it holds neither depot nor
+// terminal; a join is taken when the group it makes holds at most one
+// depot and one terminal and, if joined to another tree, neither. Returns
+// the joins (one fewer than the pieces when it succeeds).
+std::vector<Edge> rejoin(const CfPoints& p, const std::vector<Edge>& edges,
+                         const std::vector<VertexId>& around) {
+  const std::size_t m = p.depots.size(), d = around.size(), outside = d;
+  std::vector<std::vector<VertexId>> adj(p.size());
+  for (const Edge& e : edges)
+    adj[e.u].push_back(e.v), adj[e.v].push_back(e.u);
+  std::vector<std::vector<char>> piece;
+  std::vector<char> any(p.size(), 0);
+  std::vector<int> depots(d + 1, 0), terminals(d + 1, 0);
+  for (std::size_t i = 0; i < d; ++i) {
+    piece.push_back(piece_of(adj, around[i]));
+    for (VertexId v = 0; v < p.size(); ++v) {
+      if (!piece[i][v]) continue;
+      any[v] = 1;
+      depots[i] += v < m ? 1 : 0;
+      terminals[i] += (v >= m && v < 2 * m) ? 1 : 0;
+    }
+  }
+  std::vector<char> rest(p.size());
+  for (VertexId v = 0; v < p.size(); ++v)
+    rest[v] = static_cast<char>(!any[v]);
+  struct Join {
+    Edge e;
+    std::size_t a, b;
+  };
+  std::vector<Join> offers;
+  for (std::size_t i = 0; i < d; ++i) {
+    for (std::size_t j = i + 1; j < d; ++j)
+      offers.push_back({lightest_between(p, piece[i], piece[j]), i, j});
+    if (depots[i] == 0 && terminals[i] == 0)
+      offers.push_back({lightest_between(p, piece[i], rest), i, outside});
+  }
+  std::sort(offers.begin(), offers.end(),
+            [](const Join& x, const Join& y) { return edge_less(x.e, y.e); });
+  std::vector<std::size_t> group(d + 1);
+  std::iota(group.begin(), group.end(), std::size_t{0});
+  std::vector<char> attached(d + 1, 0);
+  attached[outside] = 1;
+  std::vector<Edge> out;
+  for (const Join& j : offers) {
+    if (j.e.u == kNoVertex) continue;
+    const std::size_t a = cf_find(group, j.a), b = cf_find(group, j.b);
+    if (a == b || (attached[a] && attached[b])) continue;
+    const int dep = depots[a] + depots[b], term = terminals[a] + terminals[b];
+    if (dep > 1 || term > 1 || ((attached[a] || attached[b]) && dep + term > 0)) continue;
+    group[a] = b;
+    depots[b] = dep, terminals[b] = term, attached[b] = attached[a] || attached[b];
+    out.push_back(j.e);
+  }
+  return out;
+}
+
 // x hung as a leaf did not certify: x may be a better way between points of
 // its tree. Its nearest points in turn, as Chin and Houck insert into a
 // spanning tree: the edge to z joins when it is lighter than the heaviest
@@ -153,23 +211,30 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, std::vector<Ed
   const std::size_t k = std::min<std::size_t>(kHubCandidates, near.size());
   std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end(),
                     edge_less);
+  std::vector<std::vector<std::pair<VertexId, std::size_t>>> adj(p.size());
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    adj[edges[i].u].emplace_back(edges[i].v, i), adj[edges[i].v].emplace_back(edges[i].u, i);
+  auto unlink = [&](VertexId v, std::size_t id) {
+    auto& list = adj[v];
+    list.erase(
+        std::find_if(list.begin(), list.end(), [&](const auto& q) { return q.second == id; }));
+  };
+  std::vector<std::size_t> via(p.size(), kNoEdge);
+  std::vector<std::uint32_t> seen(p.size(), 0);
+  std::vector<VertexId> stack;
   for (std::size_t c = 1; c < k; ++c) {
     const VertexId z = near[c].u == x ? near[c].v : near[c].u;
-    std::vector<std::vector<std::pair<VertexId, std::size_t>>> adj(p.size());
-    for (std::size_t i = 0; i < edges.size(); ++i)
-      adj[edges[i].u].emplace_back(edges[i].v, i), adj[edges[i].v].emplace_back(edges[i].u, i);
-    std::vector<std::size_t> via(p.size(), kNoEdge);
-    std::vector<char> seen(p.size(), 0);
-    std::vector<VertexId> stack{x};
-    seen[x] = 1;
-    while (!stack.empty() && !seen[z]) {
+    const auto round = static_cast<std::uint32_t>(c);
+    stack.assign(1, x);
+    seen[x] = round;
+    while (!stack.empty() && seen[z] != round) {
       const VertexId v = stack.back();
       stack.pop_back();
       for (const auto& [w, id] : adj[v]) {
-        if (!seen[w]) seen[w] = 1, via[w] = id, stack.push_back(w);
+        if (seen[w] != round) seen[w] = round, via[w] = id, stack.push_back(w);
       }
     }
-    if (!seen[z]) continue;  // another tree
+    if (seen[z] != round) continue;  // another tree
     std::size_t heaviest = kNoEdge;
     for (VertexId v = z; v != x;) {
       const std::size_t id = via[v];
@@ -177,7 +242,9 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, std::vector<Ed
       v = edges[id].u == v ? edges[id].v : edges[id].u;
     }
     if (!edge_less(near[c], edges[heaviest])) continue;
+    unlink(edges[heaviest].u, heaviest), unlink(edges[heaviest].v, heaviest);
     edges[heaviest] = near[c], w1[heaviest] = 0;
+    adj[x].emplace_back(z, heaviest), adj[z].emplace_back(x, heaviest);
   }
   std::vector<std::size_t> at_x;
   for (std::size_t i = 0; i < edges.size(); ++i) {
@@ -207,6 +274,28 @@ bool certify(const CfPoints& p, const detail::CfLocalGeometry& g, const std::vec
   return false;
 }
 
+// x added: hung from its nearest point, then joined to more of its nearest
+// points of the same tree where that makes the tree lighter (hub_swaps; no
+// swap leaves x a leaf — the one way every pair at x can be certified with
+// x a leaf, its edge lying on both its paths — and a swap means the leaf
+// was not even its tree's minimum).
+std::optional<ConstrainedForest> add_step(const CfPoints& p, VertexId x, std::vector<Edge> edges,
+                                          std::vector<std::int64_t> w1, double scale, CfStats& st) {
+  Edge fresh{kNoVertex, kNoVertex, 0.0};
+  for (VertexId v = 0; v < p.size(); ++v) {
+    if (v == x) continue;
+    const Edge e = make_edge(x, v, distance(p.at(x), p.at(v)));
+    if (fresh.u == kNoVertex || edge_less(e, fresh)) fresh = e;
+  }
+  if (fresh.u == kNoVertex) return std::nullopt;
+  edges.push_back(fresh), w1.push_back(0);
+  const std::vector<std::size_t> at_x = hub_swaps(p, x, edges, w1);
+  const detail::CfLocalGeometry geometry(p);
+  if (!certify(p, geometry, edges, w1, at_x, scale, st.pairs_checked)) return std::nullopt;
+  st.local = at_x.size() == 1 ? CfLocal::leaf_added : CfLocal::hub_added;
+  return finish(p, std::move(edges), std::move(w1), scale);
+}
+
 }  // namespace
 
 std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points,
@@ -234,66 +323,26 @@ std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points
     }
     edges.push_back(Edge{a, b, e.w}), w1.push_back(before.w1[i]);
   }
-  const std::size_t m = points.depots.size();
-  Edge fresh;
-  if (change->insert) {
-    // Added: hung from its nearest point (a leaf), the one way every pair at
-    // it can be certified with a leaf (its edge lies on both its paths).
-    const VertexId x = change->vertex;
-    fresh = Edge{kNoVertex, kNoVertex, 0.0};
-    for (VertexId v = 0; v < points.size(); ++v) {
-      if (v == x) continue;
-      const Edge e = make_edge(x, v, distance(points.at(x), points.at(v)));
-      if (fresh.u == kNoVertex || edge_less(e, fresh)) fresh = e;
-    }
-    st.local = CfLocal::leaf_added;
-  } else if (around.size() == 1) {
+  if (change->insert) return add_step(points, change->vertex, edges, w1, scale, st);
+  if (around.size() == 1) {
     // A leaf removed: every remaining pair keeps its paths and splits.
     st.local = CfLocal::leaf_removed;
     return finish(points, std::move(edges), std::move(w1), scale);
-  } else if (around.size() == 2) {
-    // Its tree falls in two pieces: one with the depot and one with the
-    // terminal join again by their lightest pair; a piece with neither
-    // joins whatever is nearest to it.
-    std::vector<std::vector<VertexId>> adj(points.size());
-    for (const Edge& e : edges)
-      adj[e.u].push_back(e.v), adj[e.v].push_back(e.u);
-    std::vector<char> pa = piece_of(adj, around[0]), pb = piece_of(adj, around[1]);
-    auto holds = [&](const std::vector<char>& piece, std::size_t first) {
-      for (std::size_t i = first; i < first + m; ++i) {
-        if (piece[i]) return true;
-      }
-      return false;
-    };
-    const bool a_full = holds(pa, 0) && holds(pa, m), b_full = holds(pb, 0) && holds(pb, m);
-    if (a_full || b_full) {
-      std::vector<char>& lone = a_full ? pb : pa;
-      std::vector<char> rest(points.size());
-      for (VertexId v = 0; v < points.size(); ++v)
-        rest[v] = static_cast<char>(!lone[v]);
-      fresh = lightest_between(points, lone, rest);
-    } else {
-      fresh = lightest_between(points, pa, pb);
-    }
-    st.local = CfLocal::reconnected;
-  } else {
-    return std::nullopt;  // a vertex of degree 3 or more: the full repair
   }
-  if (fresh.u == kNoVertex) return std::nullopt;
-  edges.push_back(fresh), w1.push_back(0);
+  // Its tree falls in pieces, joined again by their lightest pairs.
+  const std::vector<Edge> joins = rejoin(points, edges, around);
+  if (joins.size() + 1 != around.size() || joins.size() > kMaxFree) return std::nullopt;
+  std::vector<std::size_t> at_joins;
+  for (const Edge& e : joins) {
+    at_joins.push_back(edges.size());
+    edges.push_back(e), w1.push_back(0);
+  }
   const detail::CfLocalGeometry geometry(points);
-  if (certify(points, geometry, edges, w1, {edges.size() - 1}, scale, st.pairs_checked)) {
-    return finish(points, std::move(edges), std::move(w1), scale);
+  if (!certify(points, geometry, edges, w1, at_joins, scale, st.pairs_checked)) {
+    return std::nullopt;
   }
-  if (change->insert) {
-    const std::vector<std::size_t> at_x = hub_swaps(points, change->vertex, edges, w1);
-    if (at_x.size() > 1 && certify(points, geometry, edges, w1, at_x, scale, st.pairs_checked)) {
-      st.local = CfLocal::hub_added;
-      return finish(points, std::move(edges), std::move(w1), scale);
-    }
-  }
-  st.local = CfLocal::none;
-  return std::nullopt;
+  st.local = CfLocal::reconnected;
+  return finish(points, std::move(edges), std::move(w1), scale);
 }
 
 }  // namespace uavroute

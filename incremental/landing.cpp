@@ -52,6 +52,21 @@ std::vector<VertexId> previous_points(const LandingInstance& before, const Landi
   return out;
 }
 
+// Whether `next` is `before` with one destination more and every other
+// point where it was.
+bool one_added(const LandingInstance& before, const LandingInstance& next,
+               const std::vector<VertexId>& previous) {
+  const std::size_t m = next.depot_keys.size();
+  if (m != before.depot_keys.size() || next.terminal_keys.size() != before.terminal_keys.size() ||
+      next.points.size() != before.points.size() + 1) {
+    return false;
+  }
+  const auto fresh = std::count(previous.begin(), previous.end(), kNoVertex);
+  const auto fresh_destinations =
+      std::count(previous.begin() + static_cast<std::ptrdiff_t>(2 * m), previous.end(), kNoVertex);
+  return fresh == 1 && fresh_destinations == 1;
+}
+
 }  // namespace
 
 bool LandingInstance::operator==(const LandingInstance& o) const {
@@ -78,6 +93,12 @@ void LandingForest::update(LandingInstance next, CfStats* stats) {
     if (auto f = constrained_forest_local(next.points, forest_, previous, stats)) {
       forest_ = std::move(*f);
       ++counts_.local;
+    } else if (one_added(instance_, next, previous)) {
+      // The repair would keep every edge and hang the destination from its
+      // nearest point, which the local step has just failed to prove; it
+      // then nearly always solves again (docs/incremental.md): solve now.
+      forest_ = constrained_forest(next.points, {}, stats);
+      ++counts_.solved;
     } else {
       forest_ = constrained_forest_repair(next.points, forest_, previous, {}, stats);
       ++counts_.repaired;
