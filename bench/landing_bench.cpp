@@ -1,7 +1,7 @@
 // A live mission with landing sites: the per-change latency of the
-// incremental certificate (constrained_forest_repair inside Mission, with
-// CF's fallback routes and the plan's repair) against a full CF solve of
-// the same state, measured in the same run.
+// incremental certificate (constrained_forest_local, else the repair,
+// inside Mission, with CF's fallback routes and the plan's repair) against
+// a full CF solve of the same state, measured in the same run.
 //   build/bin/landing_bench [--destinations N] [--uavs M] [--changes C] [--repeat R] [--trace]
 // Defaults: 1,000 destinations, 10 UAVs and 10 landing sites uniform in a
 // square of side 100·√N m; C = 60 changes, alternately a destination added

@@ -197,27 +197,37 @@ std::vector<Edge> rejoin(const CfPoints& p, const std::vector<Edge>& edges,
   return out;
 }
 
-// x hung as a leaf did not certify: x may be a better way between points of
-// its tree. Its nearest points in turn, as Chin and Houck insert into a
-// spanning tree: the edge to z joins when it is lighter than the heaviest
-// edge on the tree path from x to z, which leaves (points of other trees
-// are left to the full repair). Returns the indices of x's edges.
-std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, std::vector<Edge>& edges,
-                                   std::vector<std::int64_t>& w1) {
-  std::vector<Edge> near;
-  for (VertexId v = 0; v < p.size(); ++v) {
-    if (v != x) near.push_back(make_edge(x, v, distance(p.at(x), p.at(v))));
-  }
-  const std::size_t k = std::min<std::size_t>(kHubCandidates, near.size());
-  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end(),
-                    edge_less);
-  std::vector<std::vector<std::pair<VertexId, std::size_t>>> adj(p.size());
+// x, hung from its nearest point (the last of `edges`), may be a better
+// way between points of its tree: its nearest points `near` in turn, as
+// Chin and Houck insert into a spanning tree — the edge to z joins when it
+// is lighter than the heaviest edge on the tree path from x to z, which
+// leaves (points of other trees are left to the full repair). Returns the
+// indices of x's edges.
+std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, const std::vector<Edge>& near,
+                                   std::vector<Edge>& edges, std::vector<std::int64_t>& w1) {
+  const std::size_t k = near.size();
+  // The forest's adjacency (CSR); edges that leave are marked, and the few
+  // that join are all at x (listed apart).
+  std::vector<std::size_t> start(p.size() + 1, 0), item(2 * edges.size());
+  for (const Edge& e : edges)
+    ++start[e.u + 1], ++start[e.v + 1];
+  for (std::size_t v = 0; v < p.size(); ++v)
+    start[v + 1] += start[v];
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < edges.size(); ++i)
-    adj[edges[i].u].emplace_back(edges[i].v, i), adj[edges[i].v].emplace_back(edges[i].u, i);
-  auto unlink = [&](VertexId v, std::size_t id) {
-    auto& list = adj[v];
-    list.erase(
-        std::find_if(list.begin(), list.end(), [&](const auto& q) { return q.second == id; }));
+    item[fill[edges[i].u]++] = i, item[fill[edges[i].v]++] = i;
+  std::vector<char> gone(edges.size(), 0);
+  std::vector<std::size_t> joined;  // edges at x
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    if (edges[i].u == x || edges[i].v == x) joined.push_back(i);
+  }
+  auto for_each_at = [&](VertexId v, auto&& f) {
+    for (std::size_t t = start[v]; t < start[v + 1]; ++t) {
+      if (!gone[item[t]]) f(item[t]);
+    }
+    for (std::size_t id : joined) {
+      if (edges[id].u == v || edges[id].v == v) f(id);
+    }
   };
   std::vector<std::size_t> via(p.size(), kNoEdge);
   std::vector<std::uint32_t> seen(p.size(), 0);
@@ -230,9 +240,10 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, std::vector<Ed
     while (!stack.empty() && seen[z] != round) {
       const VertexId v = stack.back();
       stack.pop_back();
-      for (const auto& [w, id] : adj[v]) {
+      for_each_at(v, [&](std::size_t id) {
+        const VertexId w = edges[id].u == v ? edges[id].v : edges[id].u;
         if (seen[w] != round) seen[w] = round, via[w] = id, stack.push_back(w);
-      }
+      });
     }
     if (seen[z] != round) continue;  // another tree
     std::size_t heaviest = kNoEdge;
@@ -242,14 +253,23 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, std::vector<Ed
       v = edges[id].u == v ? edges[id].v : edges[id].u;
     }
     if (!edge_less(near[c], edges[heaviest])) continue;
-    unlink(edges[heaviest].u, heaviest), unlink(edges[heaviest].v, heaviest);
-    edges[heaviest] = near[c], w1[heaviest] = 0;
-    adj[x].emplace_back(z, heaviest), adj[z].emplace_back(x, heaviest);
+    // The slot of the edge that leaves takes the one that joins.
+    gone[heaviest] = 1;
+    const auto was = std::find(joined.begin(), joined.end(), heaviest);
+    if (was != joined.end()) joined.erase(was);
+    edges.push_back(near[c]), w1.push_back(0), gone.push_back(0);
+    joined.push_back(edges.size() - 1);
   }
+  // The edges that left go; the slots of the others are renumbered.
+  std::vector<Edge> kept;
+  std::vector<std::int64_t> kept_w1;
   std::vector<std::size_t> at_x;
   for (std::size_t i = 0; i < edges.size(); ++i) {
-    if (edges[i].u == x || edges[i].v == x) at_x.push_back(i);
+    if (gone[i]) continue;
+    if (edges[i].u == x || edges[i].v == x) at_x.push_back(kept.size());
+    kept.push_back(edges[i]), kept_w1.push_back(w1[i]);
   }
+  edges = std::move(kept), w1 = std::move(kept_w1);
   return at_x;
 }
 
@@ -281,15 +301,22 @@ bool certify(const CfPoints& p, const detail::CfLocalGeometry& g, const std::vec
 // was not even its tree's minimum).
 std::optional<ConstrainedForest> add_step(const CfPoints& p, VertexId x, std::vector<Edge> edges,
                                           std::vector<std::int64_t> w1, double scale, CfStats& st) {
-  Edge fresh{kNoVertex, kNoVertex, 0.0};
+  // x's nearest points by squared distance, then in edge order.
+  std::vector<std::pair<double, VertexId>> by_d2;
+  by_d2.reserve(p.size());
+  const Point at = p.at(x);
   for (VertexId v = 0; v < p.size(); ++v) {
-    if (v == x) continue;
-    const Edge e = make_edge(x, v, distance(p.at(x), p.at(v)));
-    if (fresh.u == kNoVertex || edge_less(e, fresh)) fresh = e;
+    if (v != x) by_d2.emplace_back(squared_distance(at, p.at(v)), v);
   }
-  if (fresh.u == kNoVertex) return std::nullopt;
-  edges.push_back(fresh), w1.push_back(0);
-  const std::vector<std::size_t> at_x = hub_swaps(p, x, edges, w1);
+  if (by_d2.empty()) return std::nullopt;
+  const std::size_t k = std::min(kHubCandidates, by_d2.size());
+  std::partial_sort(by_d2.begin(), by_d2.begin() + static_cast<std::ptrdiff_t>(k), by_d2.end());
+  std::vector<Edge> near;
+  for (std::size_t i = 0; i < k; ++i)
+    near.push_back(make_edge(x, by_d2[i].second, distance(at, p.at(by_d2[i].second))));
+  std::sort(near.begin(), near.end(), edge_less);
+  edges.push_back(near.front()), w1.push_back(0);
+  const std::vector<std::size_t> at_x = hub_swaps(p, x, near, edges, w1);
   const detail::CfLocalGeometry geometry(p);
   if (!certify(p, geometry, edges, w1, at_x, scale, st.pairs_checked)) return std::nullopt;
   st.local = at_x.size() == 1 ? CfLocal::leaf_added : CfLocal::hub_added;

@@ -1,9 +1,12 @@
 // The certificate of a mission with landing sites: algorithm CF's
 // constrained forest over the UAVs (where the forest holds them, their
 // anchors), the landing sites in use and the destinations, kept up to date
-// change by change with core's constrained_forest_repair (the previous
-// forest and its dual as a warm start, certified against every pair of
-// points, solved again when the certificate fails), and CF's routes on it
+// change by change: one destination added or removed by core's
+// constrained_forest_local (the forest changed where the destination is,
+// proven against the pairs the change can affect), anything else (or a
+// step it cannot prove) by constrained_forest_repair (the previous forest
+// and its dual as a warm start, certified against every pair of points,
+// solved again when the certificate fails); and CF's routes on it
 // (each tree doubled minus its depot–terminal path, shortcut, flown with
 // free headings from the UAV's latest pose to its tree's landing site):
 // the fallback the served plan never exceeds.
