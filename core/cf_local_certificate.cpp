@@ -20,6 +20,7 @@
 #include <numeric>
 
 #include "core/cf_internal.hpp"
+#include "core/cf_local_splits.hpp"
 #include "core/geometry.hpp"
 #include "core/graphic_forest.hpp"
 
@@ -29,9 +30,7 @@ namespace {
 
 constexpr std::int64_t kEmpty = std::numeric_limits<std::int64_t>::min() / 8;  // the empty path
 constexpr std::int64_t kUnreached = std::numeric_limits<std::int64_t>::min();
-constexpr std::int64_t kFar = std::int64_t{1} << 61;  // beyond any weight or split
 
-using Mask = std::uint16_t;
 constexpr std::size_t kMaxFresh = 16;
 
 // Path maxima of `w` from class `from` over `f`, never entering class
@@ -105,101 +104,6 @@ void mark_below(const GraphicForest& f, std::size_t id, const std::vector<Vertex
   }
 }
 
-// The constraints on the new edges' splits α_i: lo_i ≤ α_i ≤ hi_i and
-// α_i − α_j ≤ diff_ij (from a pair whose M1 path holds i and M2 path j).
-struct Splits {
-  std::size_t k;
-  std::vector<std::int64_t> lo, hi, diff;  // diff: k × k
-  explicit Splits(std::size_t n) : k(n), lo(n, -kFar), hi(n, kFar), diff(n * n, kFar) {}
-  // The weight below which a pair with these maxima and crossings bounds
-  // some split further (or fails); at or above it, it does not.
-  std::int64_t matters(std::int64_t a1, std::int64_t a2, Mask x1, Mask x2,
-                       const std::vector<std::int64_t>& wr) const {
-    std::int64_t t = a1 + a2;
-    for (Mask s1 = x1; s1; s1 = static_cast<Mask>(s1 & (s1 - 1))) {
-      const auto i = static_cast<std::size_t>(std::countr_zero(s1));
-      t = std::max(t, hi[i] + a2);
-      for (Mask s2 = x2; s2; s2 = static_cast<Mask>(s2 & (s2 - 1))) {
-        const auto j = static_cast<std::size_t>(std::countr_zero(s2));
-        t = std::max(t, i == j ? wr[i] : diff[i * k + j] + wr[j]);
-      }
-    }
-    for (Mask s2 = x2; s2; s2 = static_cast<Mask>(s2 & (s2 - 1))) {
-      const auto j = static_cast<std::size_t>(std::countr_zero(s2));
-      t = std::max(t, wr[j] + a1 - lo[j]);
-    }
-    return t;
-  }
-  // max(a1, α_i on the M1 path) + max(a2, W_j − α_j on the M2 path) ≤ w,
-  // term by term. False when a term is violated whatever the splits.
-  bool add(std::int64_t w, std::int64_t a1, std::int64_t a2, Mask x1, Mask x2,
-           const std::vector<std::int64_t>& wr) {
-    if (w < a1 + a2) return false;
-    for (Mask s1 = x1; s1; s1 = static_cast<Mask>(s1 & (s1 - 1))) {
-      const auto i = static_cast<std::size_t>(std::countr_zero(s1));
-      hi[i] = std::min(hi[i], w - a2);
-      for (Mask s2 = x2; s2; s2 = static_cast<Mask>(s2 & (s2 - 1))) {
-        const auto j = static_cast<std::size_t>(std::countr_zero(s2));
-        if (i == j) {
-          if (w < wr[i]) return false;
-        } else {
-          diff[i * k + j] = std::min(diff[i * k + j], w - wr[j]);
-        }
-      }
-    }
-    for (Mask s2 = x2; s2; s2 = static_cast<Mask>(s2 & (s2 - 1))) {
-      const auto j = static_cast<std::size_t>(std::countr_zero(s2));
-      lo[j] = std::max(lo[j], a1 + wr[j] - w);
-    }
-    return true;
-  }
-  // A solution near `target` (Floyd–Warshall on the k splits and a zero
-  // node): the largest one at or below each split's target clamped into
-  // its range of solutions. False when the system has none (a negative
-  // cycle).
-  bool solve(const std::vector<std::int64_t>& target, std::vector<std::int64_t>& alpha) const {
-    const std::size_t n = k + 1, z = k;  // d[a][b]: α_b − α_a ≤ d[a][b]
-    std::vector<std::int64_t> d(n * n, kFar);
-    for (std::size_t i = 0; i < n; ++i)
-      d[i * n + i] = 0;
-    for (std::size_t i = 0; i < k; ++i) {
-      d[z * n + i] = std::min(d[z * n + i], hi[i]);   // α_i − 0 ≤ hi
-      d[i * n + z] = std::min(d[i * n + z], -lo[i]);  // 0 − α_i ≤ −lo
-      for (std::size_t j = 0; j < k; ++j) {
-        if (i != j) d[j * n + i] = std::min(d[j * n + i], diff[i * k + j]);  // α_i − α_j
-      }
-    }
-    auto close = [&] {
-      for (std::size_t c = 0; c < n; ++c) {
-        for (std::size_t a = 0; a < n; ++a) {
-          for (std::size_t b = 0; b < n; ++b) {
-            if (d[a * n + c] < kFar && d[c * n + b] < kFar)
-              d[a * n + b] = std::min(d[a * n + b], d[a * n + c] + d[c * n + b]);
-          }
-        }
-      }
-      for (std::size_t a = 0; a < n; ++a) {
-        if (d[a * n + a] < 0) return false;
-      }
-      return true;
-    };
-    if (!close()) return false;
-    // Cap each split at its target clamped into [least, greatest] solution:
-    // still solvable (the least solution meets every cap); its greatest
-    // solution.
-    for (std::size_t i = 0; i < k; ++i) {
-      const std::int64_t least = -d[i * n + z], greatest = d[z * n + i];
-      const std::int64_t cap = std::clamp<std::int64_t>(target[i], least, greatest);
-      d[z * n + i] = std::min(d[z * n + i], cap);
-    }
-    if (!close()) return false;
-    alpha.resize(k);
-    for (std::size_t i = 0; i < k; ++i)
-      alpha[i] = d[z * n + i];
-    return true;
-  }
-};
-
 }  // namespace
 
 CfLocalGeometry::CfLocalGeometry(const CfPoints& p) : mats(cf_matroids(p)) {
@@ -221,127 +125,188 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) : mats(cf_matroids(p)) {
   }
 }
 
+namespace {
+
+// The check of one forest with its new edges: the trees indexed, the
+// points below the new edges (the sources), every class's path to class 0,
+// and the constraints the pairs put on the new splits.
+class LocalCheck {
+ public:
+  LocalCheck(const CfPoints& p, const CfLocalGeometry& g, const std::vector<Edge>& forest,
+             const std::vector<std::int64_t>& w1, double scale, std::size_t k)
+      : p_(p),
+        g_(g),
+        forest_(forest),
+        w1_(w1),
+        scale_(scale),
+        scale2_(scale * scale),
+        splits_(k),
+        wr_(k),
+        root1_(g.mats.m1.classes),
+        root2_(g.mats.m2.classes),
+        max1_(g.mats.m1.classes),
+        max2_(g.mats.m2.classes),
+        done_(p.size(), 0) {}
+
+  // False when the forest is no common basis or too many points lie below
+  // the new edges.
+  bool prepare(const std::vector<std::size_t>& fresh, std::size_t max_sources) {
+    const CfMatroids& mats = g_.mats;
+    std::vector<std::size_t> ids(forest_.size());
+    std::iota(ids.begin(), ids.end(), std::size_t{0});
+    f1_.build(mats.m1, forest_, ids);
+    f2_.build(mats.m2, forest_, ids);
+    for (std::size_t c = 0; c < mats.m1.classes; ++c) {
+      if (!f1_.connected(c, 0) || !f2_.connected(c, 0)) return false;  // not a common basis
+    }
+    w2_.resize(forest_.size());
+    for (std::size_t i = 0; i < forest_.size(); ++i)
+      w2_[i] = cf_units(g_.at[forest_[i].u], g_.at[forest_[i].v], scale_) - w1_[i];
+    bit_.assign(forest_.size(), 0);
+    source_.assign(p_.size(), 0);
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      if (fresh[i] >= forest_.size() || bit_[fresh[i]]) return false;
+      bit_[fresh[i]] = static_cast<Mask>(1u << i);
+      wr_[i] = cf_units(g_.at[forest_[fresh[i]].u], g_.at[forest_[fresh[i]].v], scale_);
+      mark_below(f1_, fresh[i], g_.of1, source_);
+      mark_below(f2_, fresh[i], g_.of2, source_);
+    }
+    for (VertexId v = 0; v < p_.size(); ++v) {
+      if (source_[v]) sources_.push_back(v);
+    }
+    if (sources_.size() > max_sources) return false;  // too wide to be local
+    // Every class's path to class 0 once; each source's own side of class
+    // 0 by a search of its own (the trees there are the change's).
+    maxima_beside(f1_, 0, GraphicForest::kNone, w1_, bit_, root1_, stack_);
+    maxima_beside(f2_, 0, GraphicForest::kNone, w2_, bit_, root2_, stack_);
+    for (std::size_t c : root1_.visited)
+      top1_ = std::max(top1_, root1_.value[c]);
+    for (std::size_t c : root2_.visited)
+      top2_ = std::max(top2_, root2_.value[c]);
+    all_ = static_cast<Mask>((1u << fresh.size()) - 1);
+    return true;
+  }
+
+  const std::vector<VertexId>& sources() const { return sources_; }
+
+  // Every pair at source a that a new edge separates; false when one fails
+  // whatever the splits (its old edges' maxima, if to blame, in `blame`).
+  bool source(VertexId a, std::size_t& checked, std::vector<std::size_t>* blame) {
+    const CfMatroids& mats = g_.mats;
+    a_ = a, k1_ = mats.m1.klass[a], k2_ = mats.m2.klass[a];
+    maxima_beside(f1_, k1_, 0, w1_, bit_, max1_, stack_);
+    maxima_beside(f2_, k2_, 0, w2_, bit_, max2_, stack_);
+    ++tick_;
+    // No pair from a matters at or beyond this weight (every maximum is at
+    // most top1, top2; every new edge possibly on either path).
+    const double far = static_cast<double>(splits_.matters(top1_, top2_, all_, all_, wr_)) + 1.0;
+    far2_ = far * far;
+    // The points on a's side of class 0 in either tree, then the others:
+    // their paths pass class 0 in both, with maxima at most top1 and top2
+    // beyond a's own, so only those nearer than what that allows matter.
+    for (std::size_t c : max1_.visited) {
+      if (c != 0 && !pair(g_.of1[c], checked, blame)) return false;
+    }
+    for (std::size_t c : max2_.visited) {
+      if (c != 0 && !pair(g_.of2[c], checked, blame)) return false;
+    }
+    // Below the new edges (the sources) paths may hold more of them.
+    for (VertexId b : sources_) {
+      if (!pair(b, checked, blame)) return false;
+    }
+    // Elsewhere a path through class 0 holds only the new edges of a's own
+    // path to it.
+    const std::int64_t t =
+        splits_.matters(std::max(root1_.value[k1_], top1_), std::max(root2_.value[k2_], top2_),
+                        root1_.crossed[k1_], root2_.crossed[k2_], wr_);
+    if (t <= 0) return true;
+    const double reach = (static_cast<double>(t) + 1.0) / scale_;
+    const auto lo = std::lower_bound(g_.xs.begin(), g_.xs.end(), g_.at[a].x - reach);
+    const auto hi = std::upper_bound(g_.xs.begin(), g_.xs.end(), g_.at[a].x + reach);
+    for (auto it = lo; it != hi; ++it) {
+      if (!pair(g_.by_x[static_cast<std::size_t>(it - g_.xs.begin())], checked, blame)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The splits near `target` that every pair checked allows.
+  bool solve(const std::vector<std::int64_t>& target, std::vector<std::int64_t>& alpha) const {
+    return splits_.solve(target, alpha);
+  }
+
+ private:
+  // The pair (a, b) of the current source; false when it fails whatever
+  // the splits.
+  bool pair(VertexId b, std::size_t& checked, std::vector<std::size_t>* blame) {
+    if (done_[b] == tick_) return true;
+    done_[b] = tick_;
+    const Point pa = g_.at[a_], pb = g_.at[b];
+    if (squared_distance(pa, pb) * scale2_ >= far2_) return true;
+    if (b == a_ || (source_[b] && b < a_) || cf_loop(p_, a_, b)) return true;
+    const PathMax q1 = path_max(max1_, root1_, k1_, g_.mats.m1.klass[b]);
+    const PathMax q2 = path_max(max2_, root2_, k2_, g_.mats.m2.klass[b]);
+    const Mask x1 = q1.crossed, x2 = q2.crossed;
+    if (!x1 && !x2) return true;  // both paths avoid the new edges: certified as they were
+    ++checked;
+    const std::int64_t a1 = q1.value, a2 = q2.value;
+    const std::int64_t t = splits_.matters(a1, a2, x1, x2, wr_);
+    if (t <= 0) return true;
+    const double bound = static_cast<double>(t) + 1.0;
+    if (squared_distance(pa, pb) * scale2_ >= bound * bound) return true;
+    const std::int64_t w = cf_units(pa, pb, scale_);
+    if (splits_.add(w, a1, a2, x1, x2, wr_)) return true;
+    // The old splits beside the new edges are too heavy for this pair: the
+    // edges that carry them may need new splits too.
+    if (blame && w < a1 + a2) {
+      for (std::size_t id : {q1.arg, q2.arg}) {
+        if (id != GraphicForest::kNone) blame->push_back(id);
+      }
+    }
+    return false;
+  }
+
+  const CfPoints& p_;
+  const CfLocalGeometry& g_;
+  const std::vector<Edge>& forest_;
+  const std::vector<std::int64_t>& w1_;
+  const double scale_, scale2_;
+  Splits splits_;
+  std::vector<std::int64_t> w2_, wr_;
+  GraphicForest f1_, f2_;
+  std::vector<Mask> bit_;
+  std::vector<char> source_;
+  std::vector<VertexId> sources_;
+  Maxima root1_, root2_, max1_, max2_;
+  std::vector<std::size_t> stack_;
+  std::int64_t top1_ = kEmpty, top2_ = kEmpty;
+  Mask all_ = 0;
+  std::vector<std::uint32_t> done_;
+  std::uint32_t tick_ = 0;
+  VertexId a_ = 0;
+  std::size_t k1_ = 0, k2_ = 0;
+  double far2_ = 0.0;
+};
+
+}  // namespace
+
 bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& g,
                         const std::vector<Edge>& forest, std::vector<std::int64_t>& w1,
                         const std::vector<std::size_t>& fresh, double scale,
                         std::size_t max_sources, std::size_t& checked,
                         std::vector<std::size_t>* blame) {
-  const CfMatroids& mats = g.mats;
-  const std::vector<Point>& at = g.at;
-  const std::vector<VertexId>&of1 = g.of1, &of2 = g.of2, &by_x = g.by_x;
-  const std::vector<double>& xs = g.xs;
-  const std::size_t nv = p.size(), m = p.depots.size(), k = fresh.size();
-  if (forest.size() + m != nv || k == 0 || k > kMaxFresh) return false;
-  std::vector<std::size_t> ids(forest.size());
-  std::iota(ids.begin(), ids.end(), std::size_t{0});
-  GraphicForest f1, f2;
-  f1.build(mats.m1, forest, ids);
-  f2.build(mats.m2, forest, ids);
-  for (std::size_t c = 0; c < mats.m1.classes; ++c) {
-    if (!f1.connected(c, 0) || !f2.connected(c, 0)) return false;  // not a common basis
-  }
-  std::vector<std::int64_t> w2(forest.size()), wr(k);
-  for (std::size_t i = 0; i < forest.size(); ++i)
-    w2[i] = cf_units(at[forest[i].u], at[forest[i].v], scale) - w1[i];
-  std::vector<Mask> bit(forest.size(), 0);
-  std::vector<char> source(nv, 0);
-  for (std::size_t i = 0; i < k; ++i) {
-    if (fresh[i] >= forest.size() || bit[fresh[i]]) return false;
-    bit[fresh[i]] = static_cast<Mask>(1u << i);
-    wr[i] = cf_units(p.at(forest[fresh[i]].u), p.at(forest[fresh[i]].v), scale);
-    mark_below(f1, fresh[i], of1, source);
-    mark_below(f2, fresh[i], of2, source);
-  }
-  if (static_cast<std::size_t>(std::count(source.begin(), source.end(), 1)) > max_sources) {
-    return false;  // too wide to be local: the caller repairs in full
-  }
-  Splits splits(k);
-  // Every class's path to class 0 once; each source's own side of class 0
-  // by a search of its own (the trees there are the change's).
-  Maxima root1(mats.m1.classes), root2(mats.m2.classes);
-  Maxima max1(mats.m1.classes), max2(mats.m2.classes);
-  std::vector<std::size_t> stack;
-  maxima_beside(f1, 0, GraphicForest::kNone, w1, bit, root1, stack);
-  maxima_beside(f2, 0, GraphicForest::kNone, w2, bit, root2, stack);
-  const double scale2 = scale * scale;
-  std::int64_t top1 = kEmpty, top2 = kEmpty;
-  for (std::size_t c : root1.visited)
-    top1 = std::max(top1, root1.value[c]);
-  for (std::size_t c : root2.visited)
-    top2 = std::max(top2, root2.value[c]);
-  const auto all = static_cast<Mask>((1u << k) - 1);
-  std::vector<VertexId> sources;
-  for (VertexId v = 0; v < nv; ++v) {
-    if (source[v]) sources.push_back(v);
-  }
-  std::vector<std::uint32_t> done(nv, 0);
-  std::uint32_t tick = 0;
-  for (VertexId a : sources) {
-    const std::size_t k1 = mats.m1.klass[a], k2 = mats.m2.klass[a];
-    maxima_beside(f1, k1, 0, w1, bit, max1, stack);
-    maxima_beside(f2, k2, 0, w2, bit, max2, stack);
-    ++tick;
-    // False when the pair (a, b) fails whatever the splits.
-    // No pair from a matters at or beyond this weight (every maximum is at
-    // most top1, top2; every new edge possibly on either path).
-    const double far = static_cast<double>(splits.matters(top1, top2, all, all, wr)) + 1.0;
-    const double far2 = far * far;
-    auto consider = [&](VertexId b) {
-      if (done[b] == tick) return true;
-      done[b] = tick;
-      if (squared_distance(at[a], at[b]) * scale2 >= far2) return true;
-      if (b == a || (source[b] && b < a) || cf_loop(p, a, b)) return true;
-      const std::size_t c1 = mats.m1.klass[b], c2 = mats.m2.klass[b];
-      const PathMax q1 = path_max(max1, root1, k1, c1), q2 = path_max(max2, root2, k2, c2);
-      const Mask x1 = q1.crossed, x2 = q2.crossed;
-      if (!x1 && !x2) return true;  // both paths avoid the new edges: certified as they were
-      ++checked;
-      const std::int64_t a1 = q1.value, a2 = q2.value;
-      const std::int64_t t = splits.matters(a1, a2, x1, x2, wr);
-      if (t <= 0) return true;
-      const double bound = static_cast<double>(t) + 1.0;
-      if (squared_distance(at[a], at[b]) * scale2 >= bound * bound) return true;
-      const std::int64_t w = cf_units(at[a], at[b], scale);
-      if (splits.add(w, a1, a2, x1, x2, wr)) return true;
-      // The old splits beside the new edges are too heavy for this pair:
-      // the edges that carry them may need new splits too.
-      if (blame && w < a1 + a2) {
-        for (std::size_t id : {q1.arg, q2.arg}) {
-          if (id != GraphicForest::kNone) blame->push_back(id);
-        }
-      }
-      return false;
-    };
-    // The points on a's side of class 0 in either tree, then the others:
-    // their paths pass class 0 in both, with maxima at most top1 and top2
-    // beyond a's own, so only those nearer than what that allows matter.
-    for (std::size_t c : max1.visited) {
-      if (c != 0 && !consider(of1[c])) return false;
-    }
-    for (std::size_t c : max2.visited) {
-      if (c != 0 && !consider(of2[c])) return false;
-    }
-    // Below the new edges (the sources) paths may hold more of them.
-    for (VertexId b : sources) {
-      if (!consider(b)) return false;
-    }
-    // Elsewhere a path through class 0 holds only the new edges of a's own
-    // path to it.
-    const std::int64_t t =
-        splits.matters(std::max(root1.value[k1], top1), std::max(root2.value[k2], top2),
-                       root1.crossed[k1], root2.crossed[k2], wr);
-    if (t <= 0) continue;
-    const double reach = (static_cast<double>(t) + 1.0) / scale;
-    const auto lo = std::lower_bound(xs.begin(), xs.end(), at[a].x - reach);
-    const auto hi = std::upper_bound(xs.begin(), xs.end(), at[a].x + reach);
-    for (auto it = lo; it != hi; ++it) {
-      if (!consider(by_x[static_cast<std::size_t>(it - xs.begin())])) return false;
-    }
+  const std::size_t k = fresh.size();
+  if (forest.size() + p.depots.size() != p.size() || k == 0 || k > kMaxFresh) return false;
+  LocalCheck check(p, g, forest, w1, scale, k);
+  if (!check.prepare(fresh, max_sources)) return false;
+  for (VertexId a : check.sources()) {
+    if (!check.source(a, checked, blame)) return false;
   }
   std::vector<std::int64_t> alpha, target(k);
   for (std::size_t i = 0; i < k; ++i)
     target[i] = w1[fresh[i]];  // an edge that had a split keeps it where it can
-  if (!splits.solve(target, alpha)) return false;
+  if (!check.solve(target, alpha)) return false;
   for (std::size_t i = 0; i < k; ++i)
     w1[fresh[i]] = alpha[i];
   return true;
