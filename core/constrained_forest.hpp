@@ -132,19 +132,19 @@ ConstrainedForest constrained_forest_repair(const CfPoints& points, const Constr
 /// The local step after one destination was added to or removed from the
 /// instance of `before` (previous_of as for constrained_forest_repair; the
 /// depots, the terminals and the integer scale unchanged). Added: hung from
-/// its nearest point, else joined to more of its nearest points of the same
-/// tree where that makes the tree lighter (Chin–Houck); removed as a leaf:
-/// its edge dropped; removed with two
-/// edges: the two pieces joined again by their lightest pair (a piece with
-/// neither depot nor terminal joins whatever is nearest). Every other edge
-/// keeps its split, and the new edges get splits proven against exactly
-/// the pairs whose tree paths cross one — the other pairs' paths and splits are
+/// its nearest point, then joined to more of its nearest points of the
+/// same tree where that makes the tree lighter (Chin–Houck). Removed as a
+/// leaf: its edge dropped; removed with more edges: the pieces of its tree
+/// joined again by Kruskal over their lightest pairs (a piece with neither
+/// depot nor terminal may join another tree). Every other edge keeps its
+/// split, and the new edges get splits proven against exactly the pairs
+/// whose tree paths cross one — the other pairs' paths and splits are
 /// those `before` certified (docs/incremental.md, "The local certificate").
-/// O(N) to renumber and to place the edge, O(S · N) for the certificate
-/// with S the points below the new edges (x alone for an added leaf).
+/// O(N) to renumber and to place the edges, O(S · T) for the certificate
+/// with S the points below the new edges and T their trees' size.
 /// nullopt when the change is not of this kind, the step's forest is not
 /// provably optimal, or S is too large to be local: the caller repairs in
-/// full. The result is then exactly what constrained_forest proves optimal.
+/// full. A result is exactly what constrained_forest proves optimal.
 std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points,
                                                           const ConstrainedForest& before,
                                                           const std::vector<VertexId>& previous_of,
