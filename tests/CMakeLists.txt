@@ -43,6 +43,7 @@ add_executable(uavroute_tests
   incremental/forest_test.cpp
   incremental/landing_fleet_test.cpp
   incremental/landing_test.cpp
+  incremental/landing_local_test.cpp
   incremental/mission_test.cpp
   incremental/mission_fleet_test.cpp
   incremental/plan_test.cpp
