@@ -13,6 +13,7 @@ add_library(uavroute_incremental STATIC
   mission.cpp
   mission_landing.cpp
   mission_plan.cpp
+  mission_rebase.cpp
   mission_range.cpp
   mission_snapshot.cpp
   mission_verify.cpp

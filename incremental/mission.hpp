@@ -131,6 +131,7 @@ struct VerifyReport {
 /// searched without it (plan_job / apply_plan).
 struct PlanJob {
   std::uint64_t epoch = 0;                // the mission's plan epoch when taken
+  std::uint64_t layout = 0;               // its vertex numbering (compactions) when taken
   std::vector<std::string> uavs;          // vehicle v is uavs[v]
   std::vector<VertexId> destinations;     // destination index → vertex
   std::vector<Uav> vehicles;              // poses, homes, radii, speeds, ranges
@@ -258,6 +259,15 @@ class Mission {
   /// the plan, flown from the current poses, is shorter than what is served.
   ChangeResult apply_plan(const PlanJob& job, const std::vector<std::vector<std::uint32_t>>& routes,
                           const std::vector<std::vector<Angle>>& headings);
+  /// apply_plan for a job of an older epoch (a long search while changes
+  /// came): the plan's stops that are still live keep their order, the
+  /// destinations added since are inserted as a change would insert them,
+  /// and the result is served only if better than what is served. Only for
+  /// missions without ranges, the same UAVs and vertex numbering as the
+  /// job's (otherwise nothing happens).
+  ChangeResult apply_rebased_plan(const PlanJob& job,
+                                  const std::vector<std::vector<std::uint32_t>>& routes,
+                                  const std::vector<std::vector<Angle>>& headings);
 
   /// For a one-UAV mission, computes the Held–Karp bound of the current
   /// state and keeps it until the next change: lower_bound() then reports
@@ -399,6 +409,7 @@ class Mission {
   std::size_t ranged_count_ = 0;  // UAVs with a max_length
   std::uint64_t version_ = 0;
   std::uint64_t epoch_ = 0;
+  std::uint64_t compactions_ = 0;    // vertex renumberings (PlanJob::layout)
   std::uint64_t state_version_ = 0;  // the version of the last change of the state
   std::optional<LatLon> origin_;
   std::uint64_t tight_version_ = static_cast<std::uint64_t>(-1);  // the state it bounds

@@ -189,6 +189,7 @@ void Mission::plan_within_mva(std::vector<std::string>& changed) {
 PlanJob Mission::plan_job() const {
   PlanJob j;
   j.epoch = epoch_;
+  j.layout = compactions_;
   j.cost = cost();
   std::vector<std::uint32_t> index(forest_.slot_count(), static_cast<std::uint32_t>(-1));
   j.objective = objective_;
@@ -219,7 +220,8 @@ ChangeResult Mission::apply_plan(const PlanJob& job,
                                  const std::vector<std::vector<std::uint32_t>>& routes,
                                  const std::vector<std::vector<Angle>>& headings) {
   const ChangeResult none{version_, {}};
-  if (job.epoch != epoch_ || job.uavs != uav_order_ || routes.size() != job.uavs.size() ||
+  if (job.epoch != epoch_) return apply_rebased_plan(job, routes, headings);
+  if (job.uavs != uav_order_ || routes.size() != job.uavs.size() ||
       headings.size() != routes.size()) {
     return none;  // made for another state
   }

@@ -57,7 +57,8 @@ PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& option
   // routes, a cold search at best's temperature — and the mission keeps
   // whichever serves more priority, then has the better objective.
   const bool restart =
-      options.restart_every > 0 && options.seed % options.restart_every == 0 && leaves_out(job);
+      options.cold ||
+      (options.restart_every > 0 && options.seed % options.restart_every == 0 && leaves_out(job));
   if (restart) {
     start = insertion_start(instance);
     o.temperature = OptimiserOptions{}.temperature;

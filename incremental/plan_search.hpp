@@ -27,6 +27,9 @@ struct PlanSearchOptions {
   /// multiple of this start from scratch (insertion by priority, as `best`
   /// does) instead of from the served plan; 0: never.
   std::uint64_t restart_every = 3;
+  /// Start from scratch whatever the plan leaves out (the server's long
+  /// cold searches, applied with Mission::apply_rebased_plan).
+  bool cold = false;
 };
 
 struct PlanSearchResult {

@@ -138,7 +138,8 @@ class Service {
     // this epoch of the plan, and the version its bound was tightened for.
     std::uint64_t searched_epoch = static_cast<std::uint64_t>(-1);
     int quiet_slices = 0;
-    bool searched = false;  // a cold sweep has run since it was created or restored
+    std::uint64_t slices = 0;  // searches run on it (every kColdEvery-th is cold)
+    bool searched = false;     // a cold sweep has run since it was created or restored
     std::uint64_t bound_version = static_cast<std::uint64_t>(-1);
   };
   using EntryPtr = std::shared_ptr<Entry>;

@@ -1,6 +1,8 @@
 // The continuous optimiser's side of the service: one round on one mission.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 #include "core/routing.hpp"
 #include "incremental/plan_search.hpp"
 #include "server/service.hpp"
@@ -11,6 +13,13 @@ namespace {
 
 // Slices in a row without a gain after which a mission waits for a change.
 constexpr int kQuietSlices = 6;
+// Every kColdEvery-th search of a mission without ranges starts from
+// scratch, as `best` does, for kColdSlices slices' time: warm slices keep
+// the plan near a local optimum, a cold search can find another basin. It
+// outlives the changes that come meanwhile; apply_rebased_plan brings its
+// plan to the current state.
+constexpr std::uint64_t kColdEvery = 80;
+constexpr double kColdSlices = 40.0;
 
 }  // namespace
 
@@ -38,7 +47,7 @@ bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop, int 
   for (std::size_t k = 0; k < all.size(); ++k) {
     const auto& [name, e] = all[(first + k) % all.size()];
     PlanJob job;
-    bool warm = false;
+    bool warm = false, cold_turn = false;
     {
       std::unique_lock<std::mutex> lock(e->lock, std::try_to_lock);
       if (!lock.owns_lock()) continue;  // busy with a change: the next one
@@ -53,6 +62,7 @@ bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop, int 
       }
       job = e->mission.plan_job();
       warm = e->searched;
+      cold_turn = ++e->slices % kColdEvery == 0;
     }
     {
       std::lock_guard<std::mutex> g(cursor_lock_);
@@ -67,6 +77,12 @@ bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop, int 
     // close to a local optimum by the slices before and by the local
     // repairs, go straight to ruin and recreate.
     o.warm = warm;
+    if (cold_turn && !job.destinations.empty() &&
+        std::none_of(job.vehicles.begin(), job.vehicles.end(),
+                     [](const Uav& u) { return u.max_length.has_value(); })) {
+      o.cold = true;
+      o.seconds = kColdSlices * slice_ms / 1000.0;
+    }
     const PlanSearchResult r = search_plan(job, o);
     std::lock_guard<std::mutex> lock(e->lock);
     if (e->state != State::live) return true;

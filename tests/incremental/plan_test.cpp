@@ -157,12 +157,40 @@ TEST_CASE("plan: an optimised plan is served only for its own state", "[incremen
   twice[0].push_back(twice[1].empty() ? twice[0].front() : twice[1].front());
   twice_h[0].push_back(0.0);
   CHECK(m.apply_plan(job, twice, twice_h).changed_uavs.empty());
-  // After a change of the destinations, the plan is for another state.
+  // After changes of the destinations the plan is rebased on the state:
+  // what left is dropped, what came is inserted, and it is served only if
+  // better than the plan served now; every destination once, verify ok.
   Mission other = Mission::restore(m.snapshot(), {});
   const PlanJob job_other = other.plan_job();
   const PlanSearchResult r_other = search_plan(job_other, o);
-  other.add_destinations({{"new", {5, 5}}});
-  CHECK(other.apply_plan(job_other, r_other.routes, r_other.headings).changed_uavs.empty());
+  REQUIRE(r_other.improved);
+  other.add_destinations({{"new", {5, 5}}, {"new2", {1900, 1800}}});
+  other.remove_destinations({"d3", "d17"});
+  const double served_other = other.cost();
+  const ChangeResult rebased = other.apply_plan(job_other, r_other.routes, r_other.headings);
+  CHECK_FALSE(rebased.changed_uavs.empty());
+  CHECK(other.cost() < served_other);
+  const VerifyReport vr = other.verify();
+  INFO(vr.detail);
+  CHECK(vr.ok);
+  std::size_t stops = 0;
+  for (const MissionRoute& route : other.routes())
+    stops += route.sequence.size();
+  CHECK(stops == other.destination_count());
+  // A plan that is no better than what is served is not rebased onto it.
+  const PlanJob stale = other.plan_job();
+  other.add_destinations({{"new3", {100, 100}}});
+  const std::vector<MissionRoute> kept = other.routes();
+  std::vector<std::vector<std::uint32_t>> empty_routes(stale.routes.size());
+  std::vector<std::vector<Angle>> empty_headings(stale.routes.size());
+  CHECK(other.apply_plan(stale, empty_routes, empty_headings).changed_uavs.empty());
+  const std::vector<MissionRoute> after = other.routes();
+  REQUIRE(after.size() == kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    CHECK(after[i].sequence == kept[i].sequence);
+    CHECK(after[i].length == kept[i].length);
+  }
+  CHECK(other.verify().ok);
   // For its own state it is served, with a new version, and verifies.
   const auto version = m.version();
   const double before = m.cost();
