@@ -155,6 +155,20 @@ std::vector<Edge> cf_violations(const CfPoints& p, const std::vector<Edge>& fore
 }
 
 // Candidates are sorted by (u, v).
+void cf_assign_terminals(const CfPoints& p, ConstrainedForest& f) {
+  const std::size_t m = p.depots.size();
+  std::vector<std::size_t> parent(p.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  for (const Edge& e : f.edges)
+    parent[cf_find(parent, e.u)] = cf_find(parent, e.v);
+  std::vector<std::size_t> terminal_at(p.size(), 0);
+  for (std::size_t t = 0; t < m; ++t)
+    terminal_at[cf_find(parent, m + t)] = t;
+  f.terminal_of.clear();
+  for (std::size_t d = 0; d < m; ++d)
+    f.terminal_of.push_back(terminal_at[cf_find(parent, d)]);
+}
+
 bool cf_is_candidate(const std::vector<Edge>& cand, const Edge& e) {
   const auto it = std::lower_bound(cand.begin(), cand.end(), e, [](const Edge& a, const Edge& b) {
     return a.u != b.u ? a.u < b.u : a.v < b.v;
@@ -178,16 +192,7 @@ ConstrainedForest cf_forest_of(const CfPoints& p, const std::vector<Edge>& cand,
     f.w1.push_back(-basis.potential[i]);  // w1 = −φ inside the set
   }
   f.units = basis.weight;
-  const std::size_t m = p.depots.size();
-  std::vector<std::size_t> parent(p.size());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  for (const Edge& e : f.edges)
-    parent[cf_find(parent, e.u)] = cf_find(parent, e.v);
-  std::vector<std::size_t> terminal_at(p.size(), 0);
-  for (std::size_t t = 0; t < m; ++t)
-    terminal_at[cf_find(parent, m + t)] = t;
-  for (std::size_t d = 0; d < m; ++d)
-    f.terminal_of.push_back(terminal_at[cf_find(parent, d)]);
+  cf_assign_terminals(p, f);
   return f;
 }
 

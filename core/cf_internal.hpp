@@ -32,6 +32,9 @@ std::vector<Edge> cf_candidates(const CfPoints& p, const CfOptions& o);
 /// Whether e is among the candidates (sorted by (u, v)).
 bool cf_is_candidate(const std::vector<Edge>& cand, const Edge& e);
 
+/// f.terminal_of from f.edges: the terminal in each depot's tree.
+void cf_assign_terminals(const CfPoints& p, ConstrainedForest& f);
+
 /// The pairs whose dual constraint fails for `forest` (a constrained
 /// forest) and its split `w1`: at most `limit`; `checked` counts the pairs.
 std::vector<Edge> cf_violations(const CfPoints& p, const std::vector<Edge>& forest,

@@ -87,16 +87,7 @@ ConstrainedForest finish(const CfPoints& p, std::vector<Edge> edges, std::vector
     f.weight += edges[i].w;
     f.units += cf_units(p.at(edges[i].u), p.at(edges[i].v), scale);
   }
-  const std::size_t m = p.depots.size();
-  std::vector<std::size_t> parent(p.size());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  for (const Edge& e : f.edges)
-    parent[cf_find(parent, e.u)] = cf_find(parent, e.v);
-  std::vector<std::size_t> terminal_at(p.size(), 0);
-  for (std::size_t t = 0; t < m; ++t)
-    terminal_at[cf_find(parent, m + t)] = t;
-  for (std::size_t d = 0; d < m; ++d)
-    f.terminal_of.push_back(terminal_at[cf_find(parent, d)]);
+  detail::cf_assign_terminals(p, f);
   return f;
 }
 
