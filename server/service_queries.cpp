@@ -9,6 +9,7 @@
 #include "server/protocol/errors.hpp"
 #include "server/protocol/line.hpp"
 #include "server/protocol/read.hpp"
+#include "server/protocol/routes_text.hpp"
 #include "server/protocol/values_json.hpp"
 #include "server/service.hpp"
 
@@ -157,8 +158,9 @@ void Service::notify(Entry& e, const std::string& name, const ChangeResult& chan
   params["removed"] = removed;
   const WireFrame wire = wire_frame(e.mission);
   if (wire.frame.geographic()) wire.frame.describe(params);
+  std::string routes_raw;  // written straight to text: it is on every change's path
   if (legs <= kMaxLegsPerAnswer) {
-    params["routes"] = routes_to_json(routes, wire.frame, wire.end);
+    routes_raw = routes_text(routes, wire.frame, wire.end);
   } else {
     // Too large for one line: each changed route's summary; routes.get
     // pages through the legs.
@@ -170,11 +172,11 @@ void Service::notify(Entry& e, const std::string& name, const ChangeResult& chan
                          {"stops", r.sequence.size()},
                          {"end", r.end}});
     }
-    params["routes"] = std::move(summary);
+    routes_raw = dump(summary);
     params["routes_omitted"] = true;
   }
-  const std::string line =
-      dump({{"jsonrpc", "2.0"}, {"method", "routes.changed"}, {"params", std::move(params)}});
+  const std::string line = R"({"jsonrpc":"2.0","method":"routes.changed","params":)" +
+                           dump_with_raw(params, "routes", routes_raw) + "}";
   auto& subs = e.subscribers;
   subs.erase(std::remove_if(subs.begin(), subs.end(),
                             [](const std::weak_ptr<Subscriber>& w) { return w.expired(); }),

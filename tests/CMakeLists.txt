@@ -51,6 +51,7 @@ add_executable(uavroute_tests
   server/service_test.cpp
   server/protocol_examples_test.cpp
   server/fleet_protocol_test.cpp
+  server/routes_text_test.cpp
   server/fleet_mission_test.cpp
   server/hardening_test.cpp
   server/store_test.cpp

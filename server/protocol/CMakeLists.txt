@@ -6,6 +6,7 @@ add_library(uavroute_protocol STATIC
   line.cpp
   read.cpp
   values_json.cpp
+  routes_text.cpp
   methods.cpp
   frame_json.cpp
   map_view.cpp
