@@ -36,6 +36,24 @@ void validate_or_throw(const Command& c, const Mission& m) {
   }
 }
 
+// Milliseconds between successive calls.
+class Laps {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+  double since() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - last_)
+        .count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 }  // namespace
 
 json Service::create(const json& p, const std::shared_ptr<Subscriber>&) {
@@ -85,7 +103,9 @@ json Service::change(const json& p, const std::shared_ptr<Subscriber>&, std::str
   Command cmd = command_from_json(method, p, frame_of(origin));
   const std::string name = mission_param(p);
   const EntryPtr e = find_entry(name);
+  Laps laps;  // for the debug log: where a change's time goes
   std::lock_guard<std::mutex> lock(e->lock);
+  const double waited = laps.lap();
   check_live(*e, name);
   Mission& m = e->mission;
   // Created again under its name in another frame meanwhile: read again.
@@ -94,11 +114,12 @@ json Service::change(const json& p, const std::shared_ptr<Subscriber>&, std::str
   if (is_noop(cmd)) return change_to_json({m.version(), {}});
   const std::uint64_t version = m.version() + 1;
   // Logged first: a failed append changes nothing.
+  laps.lap();
   if (store_) {
-    const auto t0 = std::chrono::steady_clock::now();
     store_->append(e->key, version, cmd);
-    ServiceMetrics::get().store_commit.observe(seconds_since(t0));
+    ServiceMetrics::get().store_commit.observe(laps.since() / 1000.0);
   }
+  const double logged = laps.lap();
   const auto destinations_before = static_cast<std::int64_t>(m.destination_count());
   ChangeResult r;
   try {
@@ -120,8 +141,14 @@ json Service::change(const json& p, const std::shared_ptr<Subscriber>&, std::str
   count_destinations(static_cast<std::int64_t>(m.destination_count()) - destinations_before);
   e->reserved_version = std::max(e->reserved_version, r.version);
   e->last_change = std::chrono::steady_clock::now();
+  const double applied = laps.lap();
   maybe_compact(*e, name);
+  const double compacted = laps.lap();
   notify(*e, name, r);
+  spdlog::debug(
+      "mission '{}': {} as version {}: lock {:.3f} ms, log {:.3f} ms, apply {:.3f} ms, "
+      "snapshot {:.3f} ms, notify {:.3f} ms",
+      name, method, r.version, waited, logged, applied, compacted, laps.lap());
   return change_to_json(r);
 }
 

@@ -84,7 +84,9 @@ bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop, int 
       o.seconds = kColdSlices * slice_ms / 1000.0;
     }
     const PlanSearchResult r = search_plan(job, o);
+    const auto asked = std::chrono::steady_clock::now();
     std::lock_guard<std::mutex> lock(e->lock);
+    const auto held = std::chrono::steady_clock::now();
     if (e->state != State::live) return true;
     e->searched = true;
     if (e->searched_epoch != job.epoch) {
@@ -102,6 +104,12 @@ bool Service::optimise_next(double slice_ms, const std::atomic<bool>* stop, int 
       e->searched_epoch = e->mission.plan_epoch();
       notify(*e, name, change);
     }
+    const auto ms = [](auto a, auto b) {
+      return std::chrono::duration<double, std::milli>(b - a).count();
+    };
+    spdlog::debug("mission '{}': optimiser hand-back: lock {:.3f} ms, held {:.3f} ms ({} routes)",
+                  name, ms(asked, held), ms(held, std::chrono::steady_clock::now()),
+                  change.changed_uavs.size());
     return true;
   }
   return false;
