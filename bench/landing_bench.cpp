@@ -2,7 +2,8 @@
 // incremental certificate (constrained_forest_local, else the repair,
 // inside Mission, with CF's fallback routes and the plan's repair) against
 // a full CF solve of the same state, measured in the same run.
-//   build/bin/landing_bench [--destinations N] [--uavs M] [--changes C] [--repeat R] [--trace]
+//   build/bin/landing_bench [--destinations N] [--uavs M] [--changes C] [--repeat R]
+//                           [--anchor-slack F] [--trace]
 // Defaults: 1,000 destinations, 10 UAVs and 10 landing sites uniform in a
 // square of side 100·√N m; C = 60 changes, alternately a destination added
 // and one removed. Each run (R, default 3, one seed each) prints the median
@@ -12,8 +13,11 @@
 // instance after each change), the median of a full solve
 // (constrained_forest from scratch on the state after every 10th change,
 // checked to have the same integer weight), the ratios of the full solve
-// to both, and how many changes the local step proved; --trace prints
-// every change's times and path.
+// to both, and how many changes the local step proved. Then C pose reports
+// of flying UAVs (each in turn 15 m further), timed the same way: their
+// median and maximum, and how many moved a depot of the certificate
+// (Mission::Options::landing_anchor_slack, --anchor-slack F; 0: every
+// report re-anchors). --trace prints every change's times and path.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -44,9 +48,30 @@ struct Run {
   double change_median, change_min, change_max, certificate_median, full_median;
   bool verified;
   std::size_t local;  // changes the local step proved
+  double pose_median = 0.0, pose_max = 0.0;
+  std::size_t reanchored = 0;  // pose reports that moved a depot of the certificate
 };
 
-Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed, bool trace) {
+// Pose reports of flying UAVs: each in turn 15 m further along x (a second
+// at 15 m/s), timed through Mission::apply as the changes are.
+void fly(Mission& mission, std::size_t reports, Run& out) {
+  std::vector<Uav> uavs = mission.problem().uavs;
+  std::vector<double> times;
+  for (std::size_t k = 0; k < reports; ++k) {
+    const std::size_t i = k % uavs.size();
+    const std::vector<Point> before = mission.landing_forest().instance().points.depots;
+    uavs[i].pose.x += 15.0;
+    const auto t0 = Clock::now();
+    mission.update_uav(uavs[i].id, uavs[i].pose);
+    times.push_back(ms(t0));
+    if (mission.landing_forest().instance().points.depots != before) ++out.reanchored;
+  }
+  out.pose_median = median(times);
+  out.pose_max = *std::max_element(times.begin(), times.end());
+}
+
+Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed, bool trace,
+        const Mission::Options& options) {
   std::mt19937_64 rng(seed);
   const double side = 100.0 * std::sqrt(static_cast<double>(n));
   std::uniform_real_distribution<double> u(0.0, side);
@@ -61,7 +86,7 @@ Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed, bool t
   }
   for (std::size_t i = 0; i < n; ++i)
     c.destinations.push_back({"d" + std::to_string(i), {u(rng), u(rng)}});
-  Mission mission;
+  Mission mission(options);
   mission.apply(c);
   // The certificate alone: a second LandingForest given the mission's
   // instance after every change, timed (the same work the mission's does).
@@ -100,14 +125,16 @@ Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed, bool t
     }
   }
   const std::size_t local = mission.landing_forest().counts().local - local_at_start;
-  const VerifyReport r = mission.verify();
-  return {median(per_change),
+  Run out{median(per_change),
           *std::min_element(per_change.begin(), per_change.end()),
           *std::max_element(per_change.begin(), per_change.end()),
           median(certificate),
           median(full),
-          r.ok,
+          false,
           local};
+  fly(mission, changes, out);
+  out.verified = mission.verify().ok;
+  return out;
 }
 
 }  // namespace
@@ -115,6 +142,7 @@ Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed, bool t
 int main(int argc, char** argv) {
   std::size_t n = 1000, m = 10, changes = 60, repeat = 3;
   bool trace = false;
+  Mission::Options options;
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--trace") {
       trace = true;
@@ -126,7 +154,9 @@ int main(int argc, char** argv) {
     }
     const std::string a = argv[i++];
     const auto v = static_cast<std::size_t>(std::strtoull(argv[i], nullptr, 10));
-    if (a == "--destinations")
+    if (a == "--anchor-slack")
+      options.landing_anchor_slack = std::strtod(argv[i], nullptr);
+    else if (a == "--destinations")
       n = v;
     else if (a == "--uavs")
       m = v;
@@ -142,14 +172,17 @@ int main(int argc, char** argv) {
   std::printf(
       "live mission with landing sites: %zu destinations, %zu UAVs, %zu sites, %zu changes\n", n, m,
       m, changes);
-  std::printf("%-4s %10s %18s %8s %10s %8s %8s %6s %s\n", "run", "change ms", "min-max", "cert ms",
-              "full CF ms", "ratio", "cert x", "local", "verify");
+  std::printf("%-4s %10s %18s %8s %10s %8s %8s %6s %9s %9s %7s %s\n", "run", "change ms", "min-max",
+              "cert ms", "full CF ms", "ratio", "cert x", "local", "pose ms", "pose max", "anchor",
+              "verify");
   for (std::size_t r = 0; r < repeat; ++r) {
-    const Run x = run(n, m, changes, static_cast<unsigned>(16 + r), trace);
-    std::printf("%-4zu %10.3f %8.3f-%-9.2f %8.3f %10.2f %7.1fx %7.1fx %3zu/%-3zu %s\n", r + 1,
-                x.change_median, x.change_min, x.change_max, x.certificate_median, x.full_median,
-                x.full_median / x.change_median, x.full_median / x.certificate_median, x.local,
-                changes, x.verified ? "ok" : "FAILED");
+    const Run x = run(n, m, changes, static_cast<unsigned>(16 + r), trace, options);
+    std::printf(
+        "%-4zu %10.3f %8.3f-%-9.2f %8.3f %10.2f %7.1fx %7.1fx %3zu/%-3zu %9.3f %9.2f %3zu/%-3zu "
+        "%s\n",
+        r + 1, x.change_median, x.change_min, x.change_max, x.certificate_median, x.full_median,
+        x.full_median / x.change_median, x.full_median / x.certificate_median, x.local, changes,
+        x.pose_median, x.pose_max, x.reanchored, changes, x.verified ? "ok" : "FAILED");
   }
   return 0;
 }

@@ -173,6 +173,17 @@ ChangeResult Mission::apply_remove_uav(const std::string& id) {
   return commit(std::move(changed));
 }
 
+double Mission::anchor_distance() const {
+  // Re-anchoring a UAV of a landing mission moves a depot of CF's forest: a
+  // repair (often a full solve, tens of milliseconds at a thousand
+  // destinations) on every pose report of a flying UAV. Its anchor follows
+  // only once the bound would lose its share of landing_anchor_slack.
+  if (!landing_ || uav_by_id_.empty()) return options_.coalesce_distance;
+  const double share = options_.landing_anchor_slack * landing_forest_.weight() /
+                       static_cast<double>(uav_by_id_.size());
+  return std::max(options_.coalesce_distance, share);
+}
+
 ChangeResult Mission::apply_update_uav(const std::string& id, const Pose& pose,
                                        const std::vector<std::string>& visited,
                                        std::optional<double> max_length) {
@@ -188,7 +199,7 @@ ChangeResult Mission::apply_update_uav(const std::string& id, const Pose& pose,
     track_range(u.uav, after);
     u.uav.max_length = max_length;
   }
-  if (distance(pose.point(), u.anchor) >= options_.coalesce_distance) {
+  if (distance(pose.point(), u.anchor) >= anchor_distance()) {
     // Moved far: the forest re-hangs it (insert first, so a last UAV never
     // leaves its destinations without a tree).
     const VertexId fresh = forest_.insert(pose.point(), true);

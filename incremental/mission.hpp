@@ -24,7 +24,10 @@
 // and returns the new version and the UAVs whose served routes changed.
 // Small pose updates (under Options::coalesce_distance from where the forest
 // holds the UAV, its anchor) leave the forest as it is; the reported lower
-// bound stays valid by subtracting those displacements.
+// bound stays valid by subtracting those displacements. In a mission with
+// landing sites, whose certificate costs a CF repair when a depot moves, a
+// UAV re-anchors only once it is Options::landing_anchor_slack × the
+// certificate's weight / the number of UAVs away (docs/incremental.md).
 #pragma once
 
 #include <cstdint>
@@ -149,6 +152,9 @@ class Mission {
  public:
   struct Options {
     double coalesce_distance = 1.0;  // metres; pose updates closer than this keep the forest
+    // With landing sites: the bound may lose at most about this fraction of
+    // the certificate's weight to UAVs that moved and kept their anchor.
+    double landing_anchor_slack = 0.02;
   };
 
   Mission() = default;
@@ -372,6 +378,8 @@ class Mission {
   // The forest's bound on the total length (with the Held–Karp bound of a
   // one-UAV mission when it is current).
   Length total_bound() const;
+  /// How far a reported pose must be from its anchor to re-anchor the UAV.
+  double anchor_distance() const;
 
   // One UAV's routes against the rebuilt forest (mission_verify.cpp): its
   // MVA route flown afresh, its served route flown again, its stops counted.

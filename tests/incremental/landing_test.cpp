@@ -5,10 +5,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <random>
 #include <set>
 
 #include "core/error.hpp"
+#include "core/geometry.hpp"
 #include "core/mdmtsp.hpp"
 #include "incremental/mission.hpp"
 
@@ -89,6 +91,7 @@ TEST_CASE("landing mission: created with sites, each UAV ends at one of its own"
 TEST_CASE("landing mission: a random stream of changes, CF verified after each", "[landing]") {
   Mission::Options options;
   options.coalesce_distance = 0.0;  // every pose re-anchors: the bound is solve_cf's
+  options.landing_anchor_slack = 0.0;
   Mission m = landing_mission(options);
   std::mt19937 rng(16);
   std::uniform_real_distribution<double> coord(-200.0, 1200.0);
@@ -246,4 +249,50 @@ TEST_CASE("landing mission: created badly, nothing exists", "[landing]") {
     CHECK(e.field() == "terminals");
   }
   CHECK_FALSE(plain.landing());
+}
+
+TEST_CASE("landing mission: flying UAVs keep their anchors within their share of the slack",
+          "[landing]") {
+  // A UAV of a landing mission re-anchors (a CF repair) only once it is
+  // landing_anchor_slack × the certificate's weight / the UAVs away from its
+  // anchor; until then the certificate stays and the bound subtracts the
+  // displacement. Oracles: verify (a full CF over the anchors) after every
+  // report, the certificate's weight unchanged while no UAV re-anchored,
+  // and the bound the weight less every UAV's displacement.
+  Mission m = landing_mission();
+  const double slack = Mission::Options{}.landing_anchor_slack;
+  const std::vector<std::string> ids = {"u1", "u2", "u3"};
+  std::map<std::string, Point> pose;
+  for (const Uav& u : m.problem().uavs)
+    pose[u.id] = u.pose.point();
+  int kept = 0, moved = 0;
+  for (int step = 0; step < 90; ++step) {
+    const std::string& id = ids[step % 3];
+    const std::vector<Point> anchors = m.landing_forest().instance().points.depots;
+    const double weight = m.landing_forest().weight();
+    const double share = std::max(1.0, slack * weight / 3.0);
+    std::size_t k = 0;
+    while (m.problem().uavs[k].id != id)
+      ++k;
+    pose[id].x += 4.0;  // 4 m a report: a share is tens of metres here
+    m.update_uav(id, {pose[id].x, pose[id].y, 0.0});
+    check_landing(m, false);
+    const std::vector<Point> after = m.landing_forest().instance().points.depots;
+    if (distance(pose[id], anchors[k]) >= share) {
+      ++moved;
+      CHECK(after[k].x == pose[id].x);  // re-anchored where it is
+    } else {
+      ++kept;
+      CHECK(after == anchors);  // the certificate stays
+      CHECK(m.landing_forest().weight() == weight);
+    }
+    double displaced = 0.0;
+    for (std::size_t i = 0; i < after.size(); ++i)
+      displaced += distance(m.problem().uavs[i].pose.point(), after[i]);
+    CHECK(displaced <= slack * 1.5 * m.landing_forest().weight() + 3.0);
+    CHECK(m.lower_bound() ==
+          Approx(std::max(0.0, m.landing_forest().weight() - displaced)).epsilon(1e-9));
+  }
+  CHECK(kept > 0);
+  CHECK(moved > 0);
 }
