@@ -77,12 +77,13 @@ bool LandingInstance::operator==(const LandingInstance& o) const {
 }
 
 void LandingForest::update(LandingInstance next, CfStats* stats) {
+  if (!empty() && next == instance_) return;  // nothing the forest depends on changed
+  ++generation_;
   if (next.points.depots.empty()) {
     instance_ = std::move(next);
     forest_ = {};
     return;
   }
-  if (!empty() && next == instance_) return;  // nothing the forest depends on changed
   if (empty()) {
     forest_ = constrained_forest(next.points, {}, stats);
     ++counts_.solved;
@@ -125,38 +126,55 @@ std::vector<char> LandingForest::stale_routes(const std::vector<const Uav*>& uav
     if (v < 2 * m) return (std::uint64_t{1} << 62) | instance_.terminal_keys[v - m];
     return (std::uint64_t{2} << 62) | instance_.destination_keys[v - 2 * m];
   };
-  // Each vertex's tree, by its depot.
-  const auto adj = landing_adjacency(instance_.points, forest_);
-  std::vector<std::size_t> tree(adj.size(), m);
-  for (std::size_t d = 0; d < m; ++d) {
-    std::vector<VertexId> stack{d};
-    tree[d] = d;
-    while (!stack.empty()) {
-      const VertexId v = stack.back();
-      stack.pop_back();
-      for (VertexId w : adj[v]) {
-        if (tree[w] == m) tree[w] = d, stack.push_back(w);
+  std::vector<TreeSignature> now(m);
+  if (flown_generation_ == generation_ && flown_.size() == m) {
+    // The same forest as last time: the same trees, only poses may differ.
+    for (std::size_t d = 0; d < m; ++d)
+      now[d].edges = flown_[d].edges;
+  } else {
+    // Each vertex's tree, by its depot.
+    const auto& adj = adjacency();
+    std::vector<std::size_t> tree(adj.size(), m);
+    for (std::size_t d = 0; d < m; ++d) {
+      std::vector<VertexId> stack{d};
+      tree[d] = d;
+      while (!stack.empty()) {
+        const VertexId v = stack.back();
+        stack.pop_back();
+        for (VertexId w : adj[v]) {
+          if (tree[w] == m) tree[w] = d, stack.push_back(w);
+        }
       }
     }
-  }
-  std::vector<TreeSignature> now(m);
-  for (const Edge& e : forest_.edges) {
-    const std::uint64_t a = key(e.u), b = key(e.v);
-    now[tree[e.u]].edges.emplace_back(std::min(a, b), std::max(a, b));
+    for (const Edge& e : forest_.edges) {
+      const std::uint64_t a = key(e.u), b = key(e.v);
+      now[tree[e.u]].edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    for (std::size_t d = 0; d < m; ++d)
+      std::sort(now[d].edges.begin(), now[d].edges.end());
   }
   for (std::size_t d = 0; d < m; ++d) {
-    std::sort(now[d].edges.begin(), now[d].edges.end());
     now[d].site = instance_.terminal_keys[forest_.terminal_of[d]];
     now[d].pose = uavs[d]->pose;
     now[d].radius = uavs[d]->turn_radius;
     stale[d] = static_cast<char>(flown_.size() != m || !(flown_[d] == now[d]));
   }
   flown_ = std::move(now);
+  flown_generation_ = generation_;
   return stale;
+}
+
+const std::vector<std::vector<VertexId>>& LandingForest::adjacency() const {
+  if (adjacency_generation_ != generation_) {
+    adjacency_ = landing_adjacency(instance_.points, forest_);
+    adjacency_generation_ = generation_;
+  }
+  return adjacency_;
 }
 
 void LandingForest::rekey(const std::function<VertexId(VertexId)>& fresh) {
   flown_.clear();  // signatures name the old keys: every route counts as stale once
+  ++generation_;
   for (VertexId& k : instance_.depot_keys)
     k = fresh(k);
   for (VertexId& k : instance_.destination_keys)

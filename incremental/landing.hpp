@@ -71,12 +71,15 @@ class LandingForest {
   void replace(ConstrainedForest forest) {
     forest_ = std::move(forest);
     flown_.clear();
+    ++generation_;
   }
   /// Per UAV of the instance (`uavs` in its depot order, at their latest
   /// poses): whether its fallback route must be flown again — its tree,
   /// site, pose or radius differ from when this was last asked. Records
-  /// the current signatures. O(N).
+  /// the current signatures. O(N) after the forest changed, O(M) else.
   std::vector<char> stale_routes(const std::vector<const Uav*>& uavs);
+  /// landing_adjacency of the held forest, kept until the forest changes.
+  const std::vector<std::vector<VertexId>>& adjacency() const;
   const LandingCounts& counts() const { return counts_; }
 
   const LandingInstance& instance() const { return instance_; }
@@ -92,6 +95,12 @@ class LandingForest {
   ConstrainedForest forest_;
   std::vector<TreeSignature> flown_;  // per depot, as of the last stale_routes
   LandingCounts counts_;
+  // Bumped whenever the instance or the forest changes; what is derived
+  // from the forest alone is kept for the generation it was derived at.
+  std::uint64_t generation_ = 0;
+  mutable std::uint64_t adjacency_generation_ = ~std::uint64_t{0};
+  mutable std::vector<std::vector<VertexId>> adjacency_;
+  std::uint64_t flown_generation_ = ~std::uint64_t{0};
 };
 
 /// CF's routes on the forest of `instance`, flown from the UAVs of

@@ -180,7 +180,7 @@ void Mission::landing_refresh(std::vector<std::string>& changed) {
   }
   const std::vector<char> stale = landing_forest_.stale_routes(uavs);
   const LandingInstance& inst = landing_forest_.instance();
-  const auto adjacency = landing_adjacency(inst.points, landing_forest_.forest());
+  const auto& adjacency = landing_forest_.adjacency();
   for (std::size_t i = 0; i < uav_order_.size(); ++i) {
     if (!stale[i]) continue;
     UavState& u = uav_by_id_.at(uav_order_[i]);
