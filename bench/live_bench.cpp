@@ -17,6 +17,7 @@
 #include "clients/cli/online_support.hpp"
 #include "core/best.hpp"
 #include "core/geometry.hpp"
+#include "incremental/mission.hpp"
 
 namespace uavroute::bench {
 
@@ -41,6 +42,9 @@ constexpr const char* kDescription =
     "route of every version against the range in force at it; --join T adds a UAV\n"
     "with range R at T seconds and reports the unassigned destinations before and\n"
     "right after.\n"
+    "With --max-uavs P the mission flies at most P UAVs (its certificate is CT's\n"
+    "tree); `best` has no such cap, so each recorded state is compared with CT's\n"
+    "routes on it from scratch (a mission created with that state and cap).\n"
     "Start the server with its defaults (scripts/serve) to measure what users get.";
 
 struct Options {
@@ -54,8 +58,9 @@ struct Options {
   double side = 20000;
   std::size_t seed = 1;
   std::string objective = "total";
-  double range = 0;  // metres; 0: none
-  double join = 0;   // seconds; 0: no UAV joins
+  double range = 0;          // metres; 0: none
+  double join = 0;           // seconds; 0: no UAV joins
+  std::size_t max_uavs = 0;  // 0: no cap
 };
 
 struct Model {
@@ -77,7 +82,20 @@ struct Sample {
   double served;
   std::size_t unassigned;
   Problem state;
+  std::size_t flying = 0;  // routes with stops (a capped mission's answer)
 };
+
+// CT's routes on a state from scratch: the fallback a mission created with
+// that state and cap serves at worst (flown with the UAVs' radii).
+double ct_routes_cost(const Problem& state, std::size_t max_uavs) {
+  CreateMission c;
+  c.uavs = state.uavs;
+  c.destinations = state.destinations;
+  c.max_uavs = max_uavs;
+  Mission m;
+  m.apply(c);
+  return m.mva_cost();
+}
 
 class LiveRun {
  public:
@@ -129,9 +147,10 @@ class LiveRun {
       model_.live[id] = p;
       dests.push_back({{"id", id}, {"x", p.x}, {"y", p.y}});
     }
-    client_.call(
-        "mission.create",
-        {{"mission", name_}, {"uavs", uavs}, {"destinations", dests}, {"objective", o_.objective}});
+    json params = {
+        {"mission", name_}, {"uavs", uavs}, {"destinations", dests}, {"objective", o_.objective}};
+    if (o_.max_uavs > 0) params["max_uavs"] = o_.max_uavs;
+    client_.call("mission.create", params);
     watcher_.call("mission.subscribe", {{"mission", name_}});
     // The routes as created: what the notifications change from.
     const json now = client_.call("routes.get", {{"mission", name_}, {"max_legs", 1}});
@@ -264,16 +283,21 @@ class LiveRun {
 
   void record(double t) {
     const json r = client_.call("routes.get", {{"mission", name_}, {"max_legs", 1}});
-    samples_.push_back({t, r["cost"].get<double>(), r["unassigned"].size(), model_.problem()});
+    samples_.push_back({t, r["cost"].get<double>(), r["unassigned"].size(), model_.problem(),
+                        r.value("flying", std::size_t{0})});
   }
 
   void report() {
     std::printf("mission %s: %zu UAVs at %zu bases, %zu destinations at the start, %.0f s\n",
                 name_.c_str(), o_.uavs, o_.bases, o_.destinations, o_.seconds);
     const json v = client_.call("mission.verify", {{"mission", name_}});
-    std::printf("verify: %s (served %.1f m, MVA %.1f m; within ranges: %s)\n",
+    std::printf("verify: %s (served %.1f m, %s %.1f m; within ranges: %s%s)\n",
                 v["ok"].get<bool>() ? "ok" : "FAILED", v["served_cost"].get<double>(),
-                v["mva_cost"].get<double>(), v.value("within_ranges", false) ? "yes" : "NO");
+                o_.max_uavs > 0 ? "CT's routes" : "MVA", v["mva_cost"].get<double>(),
+                v.value("within_ranges", false) ? "yes" : "NO",
+                o_.max_uavs == 0               ? ""
+                : v.value("within_cap", false) ? "; within the cap: yes"
+                                               : "; within the cap: NO");
     const std::uint64_t final_version =
         client_.call("routes.get", {{"mission", name_}, {"max_legs", 1}})["version"];
     std::printf(
@@ -286,6 +310,28 @@ class LiveRun {
           "a UAV with range %.0f m joined at %.0f s: unassigned %zu before, %zu right after\n",
           o_.range, o_.join, joined_->first, joined_->second);
     }
+    if (o_.max_uavs > 0) {
+      capped_table();
+    } else {
+      best_table();
+    }
+    latency_table();
+  }
+
+  void capped_table() {
+    std::printf(
+        "\n| t (s) | destinations | served (m) | UAVs flying (cap %zu) | CT's routes from scratch "
+        "(m) | served / CT |\n|---|---|---|---|---|---|\n",
+        o_.max_uavs);
+    for (const Sample& s : samples_) {
+      const double ct = ct_routes_cost(s.state, o_.max_uavs);
+      std::printf("| %.0f | %zu | %.0f | %zu | %.0f | %.3f |\n", s.t, s.state.destinations.size(),
+                  s.served, s.flying, ct, s.served / ct);
+      std::fflush(stdout);
+    }
+  }
+
+  void best_table() {
     const char* unit = o_.objective == "makespan" ? "s" : "m";
     std::printf(
         "\n| t (s) | destinations | served (%s) | unassigned | best from scratch (%s) | "
@@ -303,6 +349,11 @@ class LiveRun {
                   best.unassigned.size(), ratio);
       std::fflush(stdout);
     }
+    std::printf("\nserved / best right after the last change: %.3f; worst after 10 s: %.3f\n", last,
+                worst_after_10);
+  }
+
+  void latency_table() {
     std::vector<double> all = pose_ms_;
     all.insert(all.end(), add_ms_.begin(), add_ms_.end());
     all.insert(all.end(), remove_ms_.begin(), remove_ms_.end());
@@ -315,8 +366,6 @@ class LiveRun {
     row("destinations.add", add_ms_);
     row("destinations.remove", remove_ms_);
     row("all", all);
-    std::printf("\nserved / best right after the last change: %.3f; worst after 10 s: %.3f\n", last,
-                worst_after_10);
   }
 
   Options o_;
@@ -376,6 +425,9 @@ void add_live_bench(CLI::App& app, cli::Context& ctx) {
       ->capture_default_str();
   cmd->add_option("--join", o->join, "T, a UAV with range R joins after T seconds (0: none)")
       ->check(cli::number_in(0, 86400))
+      ->capture_default_str();
+  cmd->add_option("--max-uavs", o->max_uavs, "P, fly at most P UAVs (0: no cap)")
+      ->check(cli::whole_number(0, 10000))
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "random seed")
       ->check(cli::whole_number(0, 1LL << 62))

@@ -8,9 +8,11 @@ target_link_libraries(uavroute_incremental_cgal PRIVATE CGAL::CGAL Eigen3::Eigen
 target_compile_features(uavroute_incremental_cgal PRIVATE cxx_std_20)
 add_library(uavroute_incremental STATIC
   commands.cpp
+  ct_forest.cpp
   forest_remove.cpp
   landing.cpp
   mission.cpp
+  mission_cap.cpp
   mission_landing.cpp
   mission_plan.cpp
   mission_rebase.cpp

@@ -120,6 +120,19 @@ void check_removed_terminals(const Mission& m, const std::vector<std::string>& i
   }
 }
 
+// A cap on the UAVs that fly: 1..kMaxUavs, and not with landing sites (CF's
+// certificate gives every UAV a site and a route; docs/incremental.md).
+void check_cap(std::size_t p, bool landing) {
+  if (p < 1 || p > limits::kMaxUavs) {
+    throw Error(Errc::invalid_argument, "max_uavs",
+                "must be between 1 and " + std::to_string(limits::kMaxUavs));
+  }
+  if (landing) {
+    throw Error(Errc::invalid_argument, "max_uavs",
+                "a mission with landing sites cannot cap the UAVs it flies");
+  }
+}
+
 void check_known_uav(const Mission& m, const std::string& id, const std::string& field) {
   if (!m.has_uav(id)) throw Error(Errc::unknown_id, field, "no UAV '" + id + "'");
 }
@@ -146,6 +159,7 @@ struct Validator {
                       " UAVs, " + std::to_string(c.terminals.size()) + " sites");
     }
     if (landing) check_cf_size(c.uavs.size(), c.destinations.size(), "destinations");
+    if (c.max_uavs) check_cap(*c.max_uavs, landing);
   }
   void operator()(const AddDestinations& c) const {
     check_count(c.destinations.size(), limits::kMaxItemsPerChange, "destinations");
@@ -211,6 +225,7 @@ struct Applier {
     m.set_origin(c.origin);
     ChangeResult last{m.version(), {}};
     m.start_with_objective(c.objective);  // before the plan is built: no version of its own
+    if (c.max_uavs) m.start_with_cap(*c.max_uavs);  // likewise
     if (!c.terminals.empty()) last = m.apply_start_landing(c.terminals);
     for (const Uav& u : c.uavs)
       last = m.apply_add_uav(u);

@@ -28,13 +28,16 @@ struct ChangeResult;
 /// mission stays one with landing sites), and for a mission given in WGS84
 /// the origin of its plane (positions here are always the plane's; the
 /// origin is kept so that answers go back in the frame the mission was
-/// created in, also after a restart).
+/// created in, also after a restart), and a cap on the UAVs it flies
+/// (max_uavs: at most that many have stops, 1..10,000; the certificate is
+/// then CT's tree; not with landing sites; kept for the mission's life).
 struct CreateMission {
   std::vector<Uav> uavs;
   std::vector<Destination> destinations;
   ObjectiveKind objective = ObjectiveKind::total;
   std::optional<LatLon> origin = std::nullopt;
   std::vector<Terminal> terminals = {};
+  std::optional<std::size_t> max_uavs = std::nullopt;
 };
 /// destinations.add
 struct AddDestinations {

@@ -61,7 +61,8 @@ void Mission::collect_touched(std::vector<VertexId>& owners) const {
 }
 
 void Mission::refresh_mva(std::vector<VertexId> owners) {
-  if (landing_) return;  // the fallback is CF's routes (landing_refresh, at the commit)
+  // The fallback is CF's routes (landing_refresh) or CT's (ct_refresh), at the commit.
+  if (landing_ || capped()) return;
   std::sort(owners.begin(), owners.end());
   owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
   for (VertexId o : owners) {
@@ -77,6 +78,7 @@ ChangeResult Mission::commit(std::vector<std::string> changed, bool state) {
   // kept, unassigned destinations tried again where room may have appeared,
   // and never worse than the fallback (MVA's or CF's routes).
   if (landing_ && state) landing_refresh(changed);
+  if (capped() && state) ct_refresh();
   plan_keep_ranges(changed);
   plan_reassign(changed);
   plan_within_mva(changed);
@@ -96,6 +98,7 @@ ChangeResult Mission::apply_add_destinations(const std::vector<Destination>& des
     const VertexId v = forest_.insert(d.at, false);
     name_vertex(v, d.id);
     dest_by_id_.emplace(d.id, DestState{d, v});
+    if (capped()) ct_.add(v, d.at);
     collect_touched(owners);
     added.push_back(v);
   }
@@ -112,6 +115,7 @@ void Mission::remove_destination(VertexId v, std::vector<VertexId>& owners,
   plan_remove(v, changed);
   owners.push_back(forest_.owner(v));  // its old tree changes
   forest_.remove(v);
+  if (capped()) ct_.remove(v);
   collect_touched(owners);
   dest_by_id_.erase(id_of_vertex_[v]);
 }
@@ -145,7 +149,8 @@ ChangeResult Mission::apply_add_uav(const Uav& uav) {
   // With landing sites the fallback routes are CF's, flown in commit():
   // the new UAV's is needed now, for what it takes over.
   if (landing_) landing_refresh(changed);
-  flyer(u).fly(u.plan);  // no stops yet: straight home (or to its site)
+  if (capped()) ct_refresh();  // likewise CT's
+  flyer(u).fly(u.plan);        // no stops yet: straight home (or to its site)
   plan_take_over(u, changed);
   ++epoch_;
   return commit(std::move(changed));
@@ -317,7 +322,11 @@ Length Mission::total_bound() const {
     slack += distance(u.uav.pose.point(), u.anchor);
   // A landing mission's forest is CF's constrained forest over the same
   // anchors, the sites in use and the destinations.
-  const Length weight = landing_ ? landing_forest_.weight() : forest_.weight();
+  // A capped mission's is CT's tree over the same anchors (T >= W: the
+  // forest is the lightest tree with any root degree).
+  const Length weight = landing_   ? landing_forest_.weight()
+                        : capped() ? ct_.weight()
+                                   : forest_.weight();
   const Length forest_bound = std::max(0.0, weight - slack);
   // A Held–Karp bound is kept only for the version it was computed on:
   // any later change (a removal, a move) could make it invalid.
@@ -352,6 +361,7 @@ Problem Mission::problem() const {
   for (const auto& [v, d] : ds)
     p.destinations.push_back(*d);
   p.objective = objective_;
+  p.max_uavs = max_uavs_;
   // A landing mission: the sites in use, one per UAV as solve's cf takes
   // them; each UAV's home is the site its route ends at now.
   for (const SiteState& s : sites_) {

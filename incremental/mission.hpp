@@ -39,6 +39,7 @@
 
 #include "core/problem.hpp"
 #include "incremental/commands.hpp"
+#include "incremental/ct_forest.hpp"
 #include "incremental/forest.hpp"
 #include "incremental/landing.hpp"
 #include "incremental/mva_route.hpp"
@@ -94,6 +95,7 @@ struct MissionSnapshot {
   std::optional<LatLon> origin;                // a WGS84 mission's (CreateMission)
   bool landing = false;                        // a mission with landing sites
   std::vector<TerminalEntry> terminals;        // in insertion order
+  std::optional<std::size_t> max_uavs;         // a capped mission's p (CT's certificate)
 };
 
 struct ChangeResult {
@@ -120,6 +122,11 @@ struct VerifyReport {
   // are CF's, and the incremental forest passes its certificate.
   bool landing = false;
   bool certificate_ok = true;
+  // A mission with max_uavs: the weight is CT's tree (against solve_ct's on
+  // the same state), the cached fallback routes are CT's, and at most
+  // max_uavs routes have stops, served and fallback alike.
+  bool capped = false;
+  bool within_cap = true;
   Length incremental_weight = 0.0;
   Length rebuilt_weight = 0.0;
   Length served_cost = 0.0;     // total length
@@ -146,6 +153,7 @@ struct PlanJob {
   std::vector<std::vector<Angle>> headings;  // their arrival headings
   std::vector<char> settled;                 // PlanRoute::settled, per route
   Length cost = 0.0;                         // the served total when taken
+  std::optional<std::size_t> max_uavs;       // at most this many routes with stops
 };
 
 class Mission {
@@ -194,6 +202,13 @@ class Mission {
   /// The objective of a mission being created, before its first UAV (no
   /// version of its own).
   void start_with_objective(ObjectiveKind objective) { objective_ = objective; }
+  /// The cap of a mission being created (mission.create's max_uavs), before
+  /// its first UAV: at most p UAVs fly, and the certificate is CT's tree
+  /// (mission_cap.cpp). Set once: a mission keeps its cap.
+  void start_with_cap(std::size_t p) { max_uavs_ = p; }
+  const std::optional<std::size_t>& max_uavs() const { return max_uavs_; }
+  /// UAVs whose served route has stops (at most max_uavs).
+  std::size_t flying() const;
   // Landing sites (mission_landing.cpp). The first makes this a mission
   // with landing sites (mission.create with terminals).
   ChangeResult apply_start_landing(const std::vector<Terminal>& terminals);
@@ -317,6 +332,13 @@ class Mission {
       bool value = false;
     };
     mutable ShortMemo short_memo{};
+    // A capped mission: what its CT fallback was last flown from.
+    struct FlownFrom {
+      Pose pose{};
+      Pose home{};
+      double radius = -1.0;
+    };
+    FlownFrom fallback_from{};
   };
   struct SiteState {
     Terminal site;
@@ -388,6 +410,8 @@ class Mission {
                   std::vector<int>& served, const MvaRoute* fallback) const;
   // A landing mission's constrained forest against a full solve.
   void verify_landing(VerifyReport& r, std::vector<MvaRoute>& fallbacks) const;
+  // A capped mission's CT tree against solve_ct's, and the cap (mission_cap.cpp).
+  void verify_cap(VerifyReport& r, std::vector<MvaRoute>& fallbacks) const;
   void compact_if_sparse();
   void rebuild_from_scratch();
 
@@ -400,6 +424,14 @@ class Mission {
   void landing_refresh(std::vector<std::string>& changed);
   Problem landing_problem() const;
   std::vector<MvaRoute> landing_fallbacks() const;
+
+  // The cap (mission_cap.cpp).
+  bool capped() const { return max_uavs_.has_value(); }
+  // Another UAV may get stops: fewer than max_uavs fly.
+  bool may_open() const { return !capped() || flying() < *max_uavs_; }
+  // Brings CT's tree and its fallback routes up to date.
+  void ct_refresh();
+  std::vector<Point> anchors() const;
 
   Options options_;
   IncrementalForest forest_;
@@ -426,6 +458,8 @@ class Mission {
   std::vector<SiteState> sites_;  // insertion order
   std::uint64_t next_site_serial_ = 0;
   LandingForest landing_forest_;
+  std::optional<std::size_t> max_uavs_;
+  CtForest ct_;  // a capped mission's certificate
 };
 
 }  // namespace uavroute

@@ -74,6 +74,8 @@ bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::ui
       route_ends(uav_by_id_.at(id));
   }
   const PlanObjective objective = plan_objective();
+  // A capped mission opens no route while max_uavs fly.
+  const bool can_open = may_open();
   std::uint32_t best_slot = kNoSlot;
   Insertion best;
   double best_score = std::numeric_limits<double>::infinity();
@@ -84,6 +86,7 @@ bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::ui
       if (only != nullptr && (*only)[slot] == 0) continue;
       const UavState& u = uav_in_slot(slot);
       if (ranged() && range_short(u)) continue;
+      if (!can_open && u.plan.stops.empty()) continue;
       const Insertion at = flyer(u).insertion(u.plan, gap, z);
       if (!fits(u, u.plan.length + at.delta)) continue;
       const double score = objective.delta(slot, u.plan.length + at.delta);
@@ -128,6 +131,7 @@ void Mission::plan_take_over(UavState& fresh, std::vector<std::string>& changed)
   if (cand.size() > kTakeOverCandidates) cand.resize(kTakeOverCandidates);
   const RouteFlyer mine = flyer(fresh);
   if (range_short(fresh)) return;
+  if (fresh.plan.stops.empty() && !may_open()) return;  // max_uavs fly already
   for (const auto& [dist, d] : cand) {
     const std::uint32_t s = plan_owner_[d];
     if (s == kNoSlot || s == fresh.slot) continue;
@@ -193,6 +197,7 @@ PlanJob Mission::plan_job() const {
   j.cost = cost();
   std::vector<std::uint32_t> index(forest_.slot_count(), static_cast<std::uint32_t>(-1));
   j.objective = objective_;
+  j.max_uavs = max_uavs_;
   for (const auto& [id, d] : dest_by_id_) {
     index[d.vertex] = static_cast<std::uint32_t>(j.destinations.size());
     j.destinations.push_back(d.vertex);
@@ -252,6 +257,11 @@ ChangeResult Mission::apply_plan(const PlanJob& job,
     if (!fits(u, fresh[v].length) && !fresh[v].stops.empty()) return none;
     lengths[u.slot] = fresh[v].length;
     speeds[u.slot] = u.uav.speed;
+  }
+  if (capped()) {  // the cap, whatever the search did
+    const auto with_stops = std::count_if(fresh.begin(), fresh.end(),
+                                          [](const PlanRoute& r) { return !r.stops.empty(); });
+    if (static_cast<std::size_t>(with_stops) > *max_uavs_) return none;
   }
   // Less priority left out first, then the objective.
   double left = 0.0;

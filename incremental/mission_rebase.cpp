@@ -38,6 +38,11 @@ ChangeResult Mission::apply_rebased_plan(const PlanJob& job,
       kept[r].push_back(headings[r][k]);
     }
   }
+  if (capped()) {  // the cap, whatever the search did
+    const auto with_stops = std::count_if(fresh.begin(), fresh.end(),
+                                          [](const PlanRoute& r) { return !r.stops.empty(); });
+    if (static_cast<std::size_t>(with_stops) > *max_uavs_) return none;
+  }
   // What is served now, kept to go back to.
   std::vector<PlanRoute> before;
   for (const std::string& id : uav_order_)

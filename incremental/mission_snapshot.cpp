@@ -44,6 +44,7 @@ MissionSnapshot Mission::snapshot() const {
   s.landing = landing_;
   for (const SiteState& t : sites_)
     s.terminals.push_back({t.site, t.in_use});
+  s.max_uavs = max_uavs_;
   return s;
 }
 
@@ -70,6 +71,11 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
     m.name_vertex(v, d.destination.id);
     m.dest_by_id_.emplace(d.destination.id, DestState{d.destination, v});
   }
+  m.max_uavs_ = s.max_uavs;
+  if (m.capped()) {  // CT's tree over the destinations' MST, built afresh
+    for (const auto& d : s.destinations)
+      m.ct_.add(fresh(d.vertex), d.destination.at);
+  }
   for (const auto& e : s.uavs) {
     const VertexId v = fresh(e.vertex);
     m.name_vertex(v, e.uav.id);
@@ -85,9 +91,10 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
     std::vector<std::string> changed;
     m.landing_refresh(changed);  // the constrained forest solved afresh, CF's routes
   }
+  if (m.capped()) m.ct_refresh();  // CT's tree and routes
   for (const std::string& id : m.uav_order_) {
     UavState& u = m.uav_by_id_.at(id);
-    if (!m.landing_) refresh_mva_route(u.mva, m.forest_, u.vertex, u.uav);
+    if (!m.landing_ && !m.capped()) refresh_mva_route(u.mva, m.forest_, u.vertex, u.uav);
     m.plan_set(u, PlanRoute{u.mva.sequence, u.mva.legs, u.mva.length});
   }
   // MVA's routes know neither ranges nor makespan: a constrained mission's
@@ -156,6 +163,7 @@ void Mission::compact_if_sparse() {
     unassigned.insert(fresh(v));
   unassigned_ = std::move(unassigned);
   landing_forest_.rekey([&](VertexId v) { return fresh(v); });  // the same instance, new keys
+  if (capped()) ct_.rekey([&](VertexId v) { return fresh(v); });
   id_of_vertex_ = std::move(names);
   plan_owner_ = std::move(owners);
 }

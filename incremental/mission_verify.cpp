@@ -113,10 +113,11 @@ VerifyReport Mission::verify() {
   std::vector<int> served(n, 0);
   std::vector<MvaRoute> fallbacks;
   if (landing_) verify_landing(r, fallbacks);
-  for (std::size_t i = 0; i < uav_order_.size(); ++i) {
+  if (capped()) verify_cap(r, fallbacks);
+  const bool fallback = (landing_ && !landing_forest_.empty()) || capped();
+  for (std::size_t i = 0; i < uav_order_.size(); ++i)
     verify_uav(uav_by_id_.at(uav_order_[i]), rebuilt, r, served,
-               landing_ && !landing_forest_.empty() ? &fallbacks[i] : nullptr);
-  }
+               fallback ? &fallbacks[i] : nullptr);
   r.rebuild_ms = ms_since(t0);
   // MVA's routes are the guarantee where they keep every range: then the
   // plan leaves nothing out and is no worse under the objective.
@@ -140,7 +141,7 @@ VerifyReport Mission::verify() {
   r.bound_within_cost = lower_bound() <= objective + 1e-9 * std::max(1.0, objective);
   r.ok = r.edges_match && r.weight_match && r.allocation_match && r.mva_cache_match &&
          r.plan_flown_match && r.within_ranges && r.served_within_mva && r.destinations_once &&
-         r.bound_within_cost && r.certificate_ok;
+         r.bound_within_cost && r.certificate_ok && r.within_cap;
   if (!r.ok) {
     r.detail += std::string(r.edges_match ? "" : "edges differ; ") +
                 (r.weight_match ? "" : "weights differ; ") +
@@ -151,7 +152,8 @@ VerifyReport Mission::verify() {
                 (r.served_within_mva ? "" : "served plan worse than MVA's; ") +
                 (r.destinations_once ? "" : "a destination is not in exactly one route; ") +
                 (r.bound_within_cost ? "" : "lower bound above the served cost; ") +
-                (r.certificate_ok ? "" : "the constrained forest fails its certificate; ");
+                (r.certificate_ok ? "" : "the constrained forest fails its certificate; ") +
+                (r.within_cap ? "" : "more routes with stops than max_uavs; ");
     rebuild_from_scratch();
     r.replaced = true;
   }

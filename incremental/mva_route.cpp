@@ -28,7 +28,11 @@ std::vector<VertexId> mva_order(const IncrementalForest& forest, VertexId uav) {
 
 bool refresh_mva_route(MvaRoute& route, const IncrementalForest& forest, VertexId uav_vertex,
                        const Uav& uav) {
-  std::vector<VertexId> seq = mva_order(forest, uav_vertex);
+  return refresh_route(route, mva_order(forest, uav_vertex), forest, uav);
+}
+
+bool refresh_route(MvaRoute& route, std::vector<VertexId> seq, const IncrementalForest& forest,
+                   const Uav& uav) {
   const std::size_t n_new = seq.size();
   const std::size_t n_old = route.sequence.size();
   // The first leg starts from the pose, which may have changed: re-fly from

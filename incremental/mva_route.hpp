@@ -33,5 +33,9 @@ std::vector<VertexId> mva_order(const IncrementalForest& forest, VertexId uav);
 /// Returns whether its sequence or length changed.
 bool refresh_mva_route(MvaRoute& route, const IncrementalForest& forest, VertexId uav_vertex,
                        const Uav& uav);
+/// The same for a route of the given order (CT's, incremental/ct_forest.hpp):
+/// re-flies from the start until it falls into step with the old legs.
+bool refresh_route(MvaRoute& route, std::vector<VertexId> seq, const IncrementalForest& forest,
+                   const Uav& uav);
 
 }  // namespace uavroute

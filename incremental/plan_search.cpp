@@ -37,9 +37,67 @@ bool leaves_out(const PlanJob& job) {
   return served < job.destinations.size();
 }
 
+// The vehicles a capped mission's search may use: those with stops, and as
+// many idle ones as the cap leaves room for (a different few for each seed).
+// No move of the optimiser can then give stops to more than max_uavs
+// vehicles: the others are not in its instance.
+std::vector<std::size_t> searched_vehicles(const PlanJob& job, std::uint64_t seed) {
+  std::vector<std::size_t> flying, idle, out;
+  for (std::size_t v = 0; v < job.vehicles.size(); ++v)
+    (job.routes[v].empty() ? idle : flying).push_back(v);
+  if (!job.max_uavs || *job.max_uavs >= job.vehicles.size()) {
+    out.resize(job.vehicles.size());
+    for (std::size_t v = 0; v < out.size(); ++v)
+      out[v] = v;
+    return out;
+  }
+  out = flying;
+  const std::size_t room = *job.max_uavs > flying.size() ? *job.max_uavs - flying.size() : 0;
+  for (std::size_t k = 0; k < std::min(room, idle.size()); ++k)
+    out.push_back(idle[(seed + k) % idle.size()]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The job restricted to those vehicles (every destination stays: the
+// vehicles left out have none).
+PlanJob restricted(const PlanJob& job, const std::vector<std::size_t>& vehicles) {
+  PlanJob sub = job;
+  sub.uavs.clear(), sub.vehicles.clear(), sub.routes.clear(), sub.headings.clear();
+  sub.settled.clear();
+  for (std::size_t v : vehicles) {
+    sub.uavs.push_back(job.uavs[v]);
+    sub.vehicles.push_back(job.vehicles[v]);
+    sub.routes.push_back(job.routes[v]);
+    sub.headings.push_back(job.headings[v]);
+    sub.settled.push_back(job.settled[v]);
+  }
+  return sub;
+}
+
+PlanSearchResult search_all(const PlanJob& job, const PlanSearchOptions& options);
+
 }  // namespace
 
 PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& options) {
+  const std::vector<std::size_t> vehicles = searched_vehicles(job, options.seed);
+  if (vehicles.size() == job.vehicles.size()) return search_all(job, options);
+  PlanSearchResult sub = search_all(restricted(job, vehicles), options);
+  PlanSearchResult out;
+  out.cost = sub.cost;
+  out.improved = sub.improved;
+  out.routes.resize(job.vehicles.size());
+  out.headings.resize(job.vehicles.size());
+  for (std::size_t k = 0; k < vehicles.size(); ++k) {
+    out.routes[vehicles[k]] = std::move(sub.routes[k]);
+    out.headings[vehicles[k]] = std::move(sub.headings[k]);
+  }
+  return out;
+}
+
+namespace {
+
+PlanSearchResult search_all(const PlanJob& job, const PlanSearchOptions& options) {
   const SearchInstance instance = instance_of(job);
   OptimiserOptions o;
   o.seed = options.seed;
@@ -89,5 +147,7 @@ PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& option
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace uavroute

@@ -44,6 +44,7 @@ add_executable(uavroute_tests
   incremental/landing_fleet_test.cpp
   incremental/landing_test.cpp
   incremental/landing_local_test.cpp
+  incremental/mission_cap_test.cpp
   incremental/mission_test.cpp
   incremental/mission_fleet_test.cpp
   incremental/plan_test.cpp
@@ -52,6 +53,7 @@ add_executable(uavroute_tests
   server/protocol_examples_test.cpp
   server/fleet_protocol_test.cpp
   server/routes_text_test.cpp
+  server/cap_mission_test.cpp
   server/fleet_mission_test.cpp
   server/hardening_test.cpp
   server/store_test.cpp
@@ -91,6 +93,7 @@ add_test(NAME cli.solve COMMAND ${CMAKE_COMMAND}
 
 # End-to-end tests: a real uavrouted process, the C++ client, raw sockets.
 add_executable(uavroute_e2e_tests test_main.cpp server/e2e_test.cpp server/e2e_store_test.cpp
+  server/e2e_cap_test.cpp
   server/limits_e2e_test.cpp server/auth_e2e_test.cpp
   server/server_process.cpp server/test_certificate.cpp)
 target_link_libraries(uavroute_e2e_tests PRIVATE uavroute_client uavroute_source_root SQLiteCpp OpenSSL::Crypto
@@ -111,6 +114,8 @@ add_test(NAME cli.import COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_cli
 add_test(NAME cli.map_http COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_http_test.sh
   $<TARGET_FILE:uavrouted>)
 add_test(NAME cli.fleet COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fleet_cli_test.sh
+  $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute>)
+add_test(NAME cli.cap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cap_cli_test.sh
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute>)
 add_test(NAME cli.geo_demo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/geo_demo_test.sh
   $<TARGET_FILE:uavrouted> $<TARGET_FILE:uavroute> ${PROJECT_SOURCE_DIR}/scenarios/zurich.jsonl)

@@ -1,6 +1,7 @@
 // `uavroute mission create|list|delete` and `uavroute improve`.
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "clients/cli/commands.hpp"
 #include "clients/cli/online_support.hpp"
@@ -16,6 +17,7 @@ using nlohmann::json;
 struct CreateOptions {
   std::string name;
   std::string in;
+  std::optional<long long> max_uavs;  // checked by the server (-32602 naming max_uavs)
 };
 
 int create(const Context& ctx, const CreateOptions& o) {
@@ -25,6 +27,7 @@ int create(const Context& ctx, const CreateOptions& o) {
     if (!params.is_object()) throw InputError("--in", "expected a JSON object in '" + o.in + "'");
   }
   params["mission"] = o.name;
+  if (o.max_uavs) params["max_uavs"] = *o.max_uavs;
   client::Client c = connect(ctx);
   const json r = c.call("mission.create", params);
   std::printf("created %s, version %lld\n", o.name.c_str(), r.at("version").get<long long>());
@@ -88,6 +91,10 @@ void add_create(CLI::App* mission, Context& ctx) {
   cmd->add_option("NAME", o->name, "the mission's name (1-200 characters)")->required();
   cmd->add_option("-i,--in", o->in, "read the UAVs and destinations from FILE (JSON)")
       ->type_name("FILE");
+  cmd->add_option("--max-uavs", o->max_uavs,
+                  "fly at most N of its UAVs (1-10,000; CT's certificate; overrides the file's "
+                  "max_uavs)")
+      ->type_name("N");
   on_run(cmd, ctx, [&ctx, o] { return create(ctx, *o); });
 }
 

@@ -51,8 +51,9 @@ json terminals_to_json(const std::vector<Terminal>& ts) {
 }
 
 Command create_from_json(const json& p) {
-  require_object(p, "",
-                 {"mission", "frame", "origin", "uavs", "destinations", "objective", "terminals"});
+  require_object(
+      p, "",
+      {"mission", "frame", "origin", "uavs", "destinations", "objective", "terminals", "max_uavs"});
   CreateMission c;
   const json& uavs = read_array(p, "", "uavs");
   const Frame frame = frame_from_json(p, uavs.empty() ? nullptr : &uavs[0]);
@@ -62,6 +63,10 @@ Command create_from_json(const json& p) {
   c.destinations = destinations_from_json(p, "destinations", false, frame);
   if (p.contains("objective")) c.objective = objective_from_json(p);
   c.terminals = terminals_from_json(p, false, frame);
+  if (p.contains("max_uavs")) {
+    c.max_uavs = static_cast<std::size_t>(
+        read_integer(p, "", "max_uavs", 1, static_cast<long long>(limits::kMaxUavs)));
+  }
   return c;
 }
 
@@ -343,6 +348,7 @@ struct ToJson {
     json out = {{"uavs", uavs}, {"destinations", dests}};
     if (c.objective != ObjectiveKind::total) out["objective"] = objective_name(c.objective);
     if (!c.terminals.empty()) out["terminals"] = terminals_to_json(c.terminals);
+    if (c.max_uavs) out["max_uavs"] = *c.max_uavs;
     return out;
   }
   json operator()(const AddDestinations& c) const {
@@ -402,13 +408,18 @@ json unassigned_to_json(const std::vector<MissionUnassigned>& unassigned) {
 
 json plan_summary_to_json(const Mission& m) {
   const double cost = m.objective_cost(), lb = m.lower_bound();
-  return {{"objective", objective_name(m.objective())},
-          {"cost", cost},
-          {"total_length", m.cost()},
-          {"makespan", m.makespan()},
-          {"lower_bound", lb},
-          {"gap", lb > 0 ? json(cost / lb - 1.0) : json(nullptr)},
-          {"unassigned", unassigned_to_json(m.unassigned())}};
+  json out = {{"objective", objective_name(m.objective())},
+              {"cost", cost},
+              {"total_length", m.cost()},
+              {"makespan", m.makespan()},
+              {"lower_bound", lb},
+              {"gap", lb > 0 ? json(cost / lb - 1.0) : json(nullptr)},
+              {"unassigned", unassigned_to_json(m.unassigned())}};
+  if (m.max_uavs()) {
+    out["max_uavs"] = *m.max_uavs();
+    out["flying"] = m.flying();
+  }
+  return out;
 }
 
 json routes_to_json(const std::vector<MissionRoute>& routes, const Frame& frame,
@@ -431,6 +442,8 @@ json verify_to_json(const VerifyReport& r) {
           {"bound_within_cost", r.bound_within_cost},
           {"landing", r.landing},
           {"certificate_ok", r.certificate_ok},
+          {"capped", r.capped},
+          {"within_cap", r.within_cap},
           {"incremental_weight", r.incremental_weight},
           {"rebuilt_weight", r.rebuilt_weight},
           {"served_cost", r.served_cost},

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 
 namespace uavroute::server {
 
@@ -23,9 +24,14 @@ enum Tag : std::uint8_t {
   kAddTerminals = 9,
   kRemoveTerminals = 10,
   kCreateLanding = 11,  // mission.create with landing sites: kCreate's, the sites before the frame
+  kCreateCapped = 12,   // mission.create with max_uavs: kCreate's, u32 max_uavs before the frame
   kSnapshot = 100,
 };
 constexpr std::uint8_t kOriginMark = 0x6f;  // 'o'
+// What may follow a snapshot's frame: a landing mission's sites (format 3)
+// or a capped mission's max_uavs (format 4).
+constexpr std::uint8_t kLandingSection = 1;
+constexpr std::uint8_t kCapSection = 2;
 
 class Writer {
  public:
@@ -90,6 +96,7 @@ class Reader {
   /// ranges, priorities or objectives: they read as the defaults.
   void set_format(std::uint8_t f) { format_ = f; }
   bool fleet() const { return format_ >= 3; }
+  bool capped() const { return format_ >= 4; }  // max_uavs came with format 4
   std::uint8_t u8() {
     need(1);
     return b_[at_++];
@@ -183,6 +190,11 @@ class Reader {
       t.id = str(), t.at = point();
     return v;
   }
+  std::size_t max_uavs() {
+    const std::uint32_t p = u32();
+    if (p < 1 || p > limits::kMaxUavs) fail("max_uavs out of range");
+    return p;
+  }
   bool done() const { return at_ == b_.size(); }
   void end() const {
     if (at_ != b_.size()) fail("trailing bytes");
@@ -201,13 +213,15 @@ class Reader {
 struct Encode {
   Writer& w;
   void operator()(const CreateMission& c) const {
-    w.u8(c.terminals.empty() ? kCreate : kCreateLanding);
+    // A mission has landing sites or a cap, never both (validation).
+    w.u8(!c.terminals.empty() ? kCreateLanding : c.max_uavs ? kCreateCapped : kCreate);
     w.u32(static_cast<std::uint32_t>(c.uavs.size()));
     for (const Uav& u : c.uavs)
       w.uav(u);
     w.destinations(c.destinations);
     w.objective(c.objective);
     if (!c.terminals.empty()) w.terminals(c.terminals);
+    if (c.terminals.empty() && c.max_uavs) w.u32(static_cast<std::uint32_t>(*c.max_uavs));
     w.origin(c.origin);
   }
   void operator()(const AddDestinations& c) const {
@@ -254,7 +268,8 @@ Command decode_command(const Bytes& body) {
   const std::uint8_t tag = r.u8();
   switch (tag) {
     case kCreate:
-    case kCreateLanding: {
+    case kCreateLanding:
+    case kCreateCapped: {
       CreateMission c;
       c.uavs.resize(r.count(37));
       for (auto& u : c.uavs)
@@ -265,6 +280,10 @@ Command decode_command(const Bytes& body) {
         if (!r.fleet()) Reader::fail("unknown command tag");
         c.terminals = r.terminals();
         if (c.terminals.empty()) Reader::fail("a landing mission without sites");
+      }
+      if (tag == kCreateCapped) {
+        if (!r.capped()) Reader::fail("unknown command tag");
+        c.max_uavs = r.max_uavs();
       }
       c.origin = r.origin(format);
       out = std::move(c);
@@ -339,13 +358,16 @@ Bytes encode_snapshot(const MissionSnapshot& s) {
   w.origin(s.origin);
   if (s.landing) {
     // Landing sites after the rest (a snapshot without them ends above).
-    w.u8(1);
+    w.u8(kLandingSection);
     w.u32(static_cast<std::uint32_t>(s.terminals.size()));
     for (const auto& t : s.terminals) {
       w.str(t.terminal.id);
       w.point(t.terminal.at);
       w.u8(t.in_use ? 1 : 0);
     }
+  } else if (s.max_uavs) {
+    w.u8(kCapSection);
+    w.u32(static_cast<std::uint32_t>(*s.max_uavs));
   }
   return std::move(w.out);
 }
@@ -371,8 +393,12 @@ MissionSnapshot decode_snapshot(const Bytes& body) {
     d.vertex = r.u64();
   }
   s.origin = r.origin(format);
-  if (r.fleet() && !r.done()) {
-    if (r.u8() != 1) Reader::fail("bad landing flag");
+  const std::optional<std::uint8_t> section =
+      r.fleet() && !r.done() ? std::optional<std::uint8_t>(r.u8()) : std::nullopt;
+  if (section == kCapSection && r.capped()) {
+    s.max_uavs = r.max_uavs();
+  } else if (section) {
+    if (*section != kLandingSection) Reader::fail("bad section after the frame");
     s.landing = true;
     s.terminals.resize(r.count(21));
     for (auto& t : s.terminals) {

@@ -31,10 +31,12 @@ class DecodeError : public std::runtime_error {
 /// objective, a range in uavs.update, mission.set_objective), landing
 /// sites (terminals.add/remove, a create with sites, a snapshot's sites
 /// after its frame) and, closing create records and snapshots, the
-/// mission's frame. Format 2 bodies
+/// mission's frame. Format 4: a mission's cap on the UAVs it flies
+/// (max_uavs: a create record of its own tag, a snapshot's section after
+/// its frame). Format 3 bodies read as format 4 (no cap); format 2 bodies
 /// (the frame, no fleet fields) and format 1 bodies (neither) still decode,
 /// the missing fields at their defaults.
-inline constexpr std::uint8_t kRecordFormat = 3;
+inline constexpr std::uint8_t kRecordFormat = 4;
 
 Bytes encode_command(const Command& command);
 Command decode_command(const Bytes& body);

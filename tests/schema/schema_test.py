@@ -74,6 +74,16 @@ for n, line in enumerate(lines, 1):
             expect(pending[1]["params"], False, where)
         examples += 1
         pending = None
+# A live mission (a mission name) takes max_uavs 1 - 10,000; solve takes 0 too.
+for cap, want in ((1, True), (3, True), (10000, True), (0, False), (10001, False), (2.5, False)):
+    expect({"mission": "m", "uavs": [], "max_uavs": cap}, want, f"mission.create max_uavs {cap}")
+expect({"uavs": [], "max_uavs": 0}, True, "solve max_uavs 0")
+site = [{"id": "t", "x": 0, "y": 0}]
+expect({"mission": "m", "uavs": [], "terminals": site, "max_uavs": 1}, False,
+       "mission.create max_uavs with landing sites")
+expect({"mission": "m", "uavs": [], "terminals": [], "max_uavs": 1}, True,
+       "mission.create max_uavs with no landing sites")
+expect({"uavs": [], "terminals": site, "max_uavs": 1}, True, "solve max_uavs with terminals")
 if examples < 5:
     failures.append(f"only {examples} examples found: the test lost its inputs")
 

@@ -1,0 +1,302 @@
+// Missions that fly at most max_uavs = p UAVs: CT's tree maintained change
+// by change against a from-scratch tree after every change (and solve_ct's
+// inside verify), the cap kept by the served plan, its repairs and the
+// optimiser, served <= CT's routes, the bound against the exact optimum of
+// the capped problem on small instances, restarts, and bad caps refused
+// naming the field.
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <random>
+
+#include "core/degree_constrained_mst.hpp"
+#include "core/error.hpp"
+#include "core/geometry.hpp"
+#include "core/mst.hpp"
+#include "incremental/mission.hpp"
+#include "tests/oracle/fleet.hpp"
+
+using namespace uavroute;
+
+namespace {
+
+Uav uav(const std::string& id, double x, double y, double h = 0.0, double r = 20.0) {
+  Uav u;
+  u.id = id;
+  u.pose = {x, y, h};
+  u.turn_radius = r;
+  return u;
+}
+
+// CT's tree weight from scratch, independently of the mission's code: the
+// destinations' MST (core's Euclidean MST), root costs to the nearest
+// anchor, the exchange method.
+Length ct_weight_from_scratch(const MissionSnapshot& s, std::size_t p) {
+  std::vector<Point> dests;
+  for (const auto& d : s.destinations)
+    dests.push_back(d.destination.at);
+  if (dests.empty() || s.uavs.empty()) return 0.0;
+  std::vector<Length> root(dests.size(), std::numeric_limits<Length>::infinity());
+  for (std::size_t v = 0; v < dests.size(); ++v) {
+    for (const auto& u : s.uavs)
+      root[v] = std::min(root[v], distance(u.anchor, dests[v]));
+  }
+  return min_spanning_tree_root_degree(dests.size(), euclidean_mst(dests).edges, root, p).weight;
+}
+
+std::size_t flying(const Mission& m) {
+  std::size_t n = 0;
+  for (const auto& r : m.routes())
+    n += r.sequence.empty() ? 0 : 1;
+  return n;
+}
+
+// After every change: verify (CT's weight equals solve_ct's, the cached
+// fallback routes are CT's flown afresh, served <= them, every destination
+// once, the cap on served and fallback routes), the weight equals a tree
+// built here from scratch, and at most p routes have stops.
+void check_cap(Mission& m, std::size_t p) {
+  const VerifyReport r = m.verify();
+  INFO(r.detail);
+  REQUIRE(r.ok);
+  REQUIRE(r.capped);
+  REQUIRE(r.within_cap);
+  REQUIRE_FALSE(r.replaced);
+  REQUIRE(r.served_cost <= r.mva_cost + 1e-9 * std::max(1.0, r.mva_cost));
+  REQUIRE(r.incremental_weight ==
+          Approx(ct_weight_from_scratch(m.snapshot(), p)).epsilon(1e-9).margin(1e-9));
+  REQUIRE(flying(m) <= p);
+  REQUIRE(m.flying() == flying(m));
+  std::size_t covered = 0;
+  for (const auto& route : m.routes())
+    covered += route.sequence.size();
+  REQUIRE(covered + m.unassigned_count() == m.destination_count());
+}
+
+// One random change of a stream: adds (some at a point already used),
+// removes, visits, small and far pose reports, UAVs in and out, homes.
+void random_change(Mission& m, std::mt19937_64& rng, int& next_id, std::vector<std::string>& ds,
+                   std::vector<std::string>& us) {
+  std::uniform_real_distribution<double> xy(0.0, 2000.0), h(-3.0, 3.0);
+  const int op = static_cast<int>(rng() % 10);
+  const auto pick = [&](const std::vector<std::string>& v) { return v[rng() % v.size()]; };
+  if (op < 4 || ds.empty()) {
+    std::vector<Destination> add;
+    for (int k = 0; k < 1 + static_cast<int>(rng() % 3); ++k) {
+      const std::string id = "d" + std::to_string(next_id++);
+      const bool twin = !ds.empty() && rng() % 5 == 0;  // a point already used
+      Point at{xy(rng), xy(rng)};
+      if (twin) at = m.snapshot().destinations.front().destination.at;
+      add.push_back({id, at});
+      ds.push_back(id);
+    }
+    m.add_destinations(add);
+  } else if (op == 4) {
+    const std::string id = pick(ds);
+    m.remove_destinations({id});
+    ds.erase(std::find(ds.begin(), ds.end(), id));
+  } else if (op == 5) {
+    // The UAV with a route reports its first stop visited, from near it.
+    for (const auto& r : m.routes()) {
+      if (r.sequence.empty()) continue;
+      const std::string d = r.sequence.front();
+      m.update_uav(r.uav, {xy(rng), xy(rng), h(rng)}, {d});
+      ds.erase(std::find(ds.begin(), ds.end(), d));
+      break;
+    }
+  } else if (op == 6) {
+    const std::string id = pick(us);
+    const auto snap = m.snapshot();
+    const auto it = std::find_if(snap.uavs.begin(), snap.uavs.end(),
+                                 [&](const auto& e) { return e.uav.id == id; });
+    const bool far = rng() % 2 == 0;
+    const Pose at = far ? Pose{xy(rng), xy(rng), h(rng)}
+                        : Pose{it->uav.pose.x + 0.3, it->uav.pose.y, it->uav.pose.heading};
+    m.update_uav(id, at);
+  } else if (op == 7) {
+    const std::string id = "u" + std::to_string(next_id++);
+    m.add_uav(uav(id, xy(rng), xy(rng), h(rng)));
+    us.push_back(id);
+  } else if (op == 8 && us.size() > 1) {
+    const std::string id = pick(us);
+    m.remove_uav(id);
+    us.erase(std::find(us.begin(), us.end(), id));
+  } else {
+    m.set_home(pick(us), {xy(rng), xy(rng), h(rng)});
+  }
+}
+
+Mission capped_mission(std::size_t p, std::size_t uavs, std::size_t dests, std::uint64_t seed,
+                       std::vector<std::string>& ds, std::vector<std::string>& us) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> xy(0.0, 2000.0);
+  CreateMission c;
+  c.max_uavs = p;
+  for (std::size_t i = 0; i < uavs; ++i) {
+    c.uavs.push_back(uav("u" + std::to_string(i), xy(rng), xy(rng)));
+    us.push_back(c.uavs.back().id);
+  }
+  for (std::size_t i = 0; i < dests; ++i) {
+    c.destinations.push_back({"s" + std::to_string(i), {xy(rng), xy(rng)}});
+    ds.push_back(c.destinations.back().id);
+  }
+  Mission m;
+  m.apply(c);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("capped mission: CT's tree and the cap hold through a random stream of changes",
+          "[cap][oracle]") {
+  for (const std::size_t p : {1, 2, 3, 6, 9}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      INFO("p " << p << " seed " << seed);
+      std::vector<std::string> ds, us;
+      Mission m = capped_mission(p, 6, 25, seed * 31 + p, ds, us);
+      REQUIRE(m.max_uavs() == p);
+      check_cap(m, p);
+      std::mt19937_64 rng(seed);
+      int next_id = 1000;
+      for (int step = 0; step < 60; ++step) {
+        INFO("step " << step);
+        random_change(m, rng, next_id, ds, us);
+        check_cap(m, p);
+        if (step % 15 == 14) {  // the optimiser keeps the cap too
+          m.improve(5.0);
+          check_cap(m, p);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("capped mission: the cap binds, and a UAV that empties frees its slot", "[cap]") {
+  // Two clusters far apart and three UAVs; with p = 1 one UAV serves both.
+  CreateMission c;
+  c.max_uavs = 1;
+  c.uavs = {uav("a", 0, 0), uav("b", 5000, 0), uav("c", 0, 5000)};
+  c.destinations = {{"a1", {100, 0}}, {"a2", {120, 40}}, {"b1", {5100, 0}}, {"b2", {5050, 60}}};
+  Mission m;
+  m.apply(c);
+  check_cap(m, 1);
+  REQUIRE(m.flying() == 1);
+  // A destination next to an idle UAV goes to the flying one.
+  m.add_destinations({{"c1", {0, 5100}}});
+  check_cap(m, 1);
+  REQUIRE(m.flying() == 1);
+  // The flying UAV's destinations all visited: its slot is free, and the
+  // next destination may go to whichever UAV fits it best.
+  std::vector<std::string> left;
+  for (const auto& r : m.routes())
+    left.insert(left.end(), r.sequence.begin(), r.sequence.end());
+  m.remove_destinations(left);
+  check_cap(m, 1);
+  REQUIRE(m.flying() == 0);
+  m.add_destinations({{"c2", {10, 5050}}});
+  check_cap(m, 1);
+  REQUIRE(m.routes({"c"})[0].sequence == std::vector<std::string>{"c2"});
+}
+
+TEST_CASE("capped mission: a cap of at least the destinations is MVA's bound", "[cap][oracle]") {
+  // With p >= n no tree is held back by the cap: CT's tree is the MVA
+  // forest (UAVs contracted), the same weight as an uncapped twin's.
+  std::vector<std::string> ds, us, ds2, us2;
+  Mission capped = capped_mission(10000, 4, 30, 7, ds, us);
+  CreateMission c;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> xy(0.0, 2000.0);
+  for (std::size_t i = 0; i < 4; ++i)
+    c.uavs.push_back(uav("u" + std::to_string(i), xy(rng), xy(rng)));
+  for (std::size_t i = 0; i < 30; ++i)
+    c.destinations.push_back({"s" + std::to_string(i), {xy(rng), xy(rng)}});
+  Mission plain;
+  plain.apply(c);
+  check_cap(capped, 10000);
+  REQUIRE(capped.lower_bound() == Approx(plain.lower_bound()).epsilon(1e-9));
+}
+
+TEST_CASE("capped mission: the bound is below the exact optimum with at most p UAVs",
+          "[cap][oracle]") {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> xy(0.0, 1000.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const std::size_t m = 1 + static_cast<std::size_t>(trial) % 3;
+    const std::size_t n = 1 + static_cast<std::size_t>(trial) % 7;
+    const std::size_t p = 1 + static_cast<std::size_t>(trial / 3) % m;
+    CreateMission c;
+    c.max_uavs = p;
+    for (std::size_t i = 0; i < m; ++i)
+      c.uavs.push_back(uav("u" + std::to_string(i), xy(rng), xy(rng), 0.0, 0.0));
+    for (std::size_t i = 0; i < n; ++i)
+      c.destinations.push_back({"d" + std::to_string(i), {xy(rng), xy(rng)}});
+    Mission mission;
+    mission.apply(c);
+    INFO("trial " << trial << " m " << m << " n " << n << " p " << p);
+    check_cap(mission, p);
+    const Problem problem = mission.problem();
+    const double opt =
+        oracle::min_over(oracle::cover_table(oracle::closed_tours_per_uav(problem), n).back(), p);
+    CHECK(mission.lower_bound() <= opt + 1e-9);
+    CHECK(mission.cost() >= opt - 1e-6);  // straight legs: the served plan is a plan
+    // CT's tree against every labelled tree with root degree <= p.
+    const auto cost = [&](std::size_t a, std::size_t b) {
+      if (a == n || b == n) {
+        const Point d = c.destinations[a == n ? b : a].at;
+        double best = std::numeric_limits<double>::infinity();
+        for (const Uav& u : c.uavs)
+          best = std::min(best, distance(u.pose.point(), d));
+        return best;
+      }
+      return distance(c.destinations[a].at, c.destinations[b].at);
+    };
+    CHECK(mission.verify().incremental_weight ==
+          Approx(oracle::lightest_tree_root_degree(n, cost, p)).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("capped mission: a restore rebuilds the same certificate and keeps the cap", "[cap]") {
+  std::vector<std::string> ds, us;
+  Mission m = capped_mission(2, 5, 40, 11, ds, us);
+  std::mt19937_64 rng(5);
+  int next_id = 2000;
+  for (int step = 0; step < 30; ++step)
+    random_change(m, rng, next_id, ds, us);
+  const MissionSnapshot s = m.snapshot();
+  REQUIRE(s.max_uavs == std::size_t{2});
+  Mission again = Mission::restore(s, {});
+  REQUIRE(again.max_uavs() == std::size_t{2});
+  REQUIRE(again.version() == m.version());
+  REQUIRE(again.lower_bound() == Approx(m.lower_bound()).epsilon(1e-9));
+  REQUIRE(again.mva_cost() == Approx(m.mva_cost()).epsilon(1e-9));
+  check_cap(again, 2);
+}
+
+TEST_CASE("capped mission: bad caps name max_uavs and create nothing", "[cap][errors]") {
+  for (const std::size_t bad : {std::size_t{0}, std::size_t{10001}}) {
+    CreateMission c;
+    c.max_uavs = bad;
+    c.uavs = {uav("a", 0, 0)};
+    Mission m;
+    try {
+      m.apply(c);
+      FAIL("accepted max_uavs " << bad);
+    } catch (const Error& e) {
+      CHECK(e.field() == "max_uavs");
+    }
+    CHECK(m.uav_count() == 0);
+    CHECK(m.version() == 0);
+  }
+  CreateMission landing;
+  landing.max_uavs = 1;
+  landing.uavs = {uav("a", 0, 0)};
+  landing.terminals = {{"t", {10, 10}}};
+  Mission m;
+  try {
+    m.apply(landing);
+    FAIL("accepted max_uavs with landing sites");
+  } catch (const Error& e) {
+    CHECK(e.field() == "max_uavs");
+  }
+  CHECK(m.uav_count() == 0);
+}
