@@ -427,8 +427,11 @@ class Mission {
 
   // The cap (mission_cap.cpp).
   bool capped() const { return max_uavs_.has_value(); }
-  // Another UAV may get stops: fewer than max_uavs fly.
-  bool may_open() const { return !capped() || flying() < *max_uavs_; }
+  // Another UAV may get stops: fewer than max_uavs fly (counted only when
+  // the cap is below the fleet: O(m)).
+  bool may_open() const {
+    return !capped() || *max_uavs_ >= uav_by_id_.size() || flying() < *max_uavs_;
+  }
   // Brings CT's tree and its fallback routes up to date.
   void ct_refresh();
   std::vector<Point> anchors() const;
