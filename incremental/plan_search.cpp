@@ -37,6 +37,10 @@ bool leaves_out(const PlanJob& job) {
   return served < job.destinations.size();
 }
 
+// One search in this many of a capped mission that flies max_uavs UAVs
+// hands one flying UAV's route to an idle one before it starts.
+constexpr std::uint64_t kHandOverEvery = 4;
+
 // The vehicles a capped mission's search may use: those with stops, and as
 // many idle ones as the cap leaves room for (a different few for each seed).
 // No move of the optimiser can then give stops to more than max_uavs
@@ -53,24 +57,41 @@ std::vector<std::size_t> searched_vehicles(const PlanJob& job, std::uint64_t see
   }
   out = flying;
   const std::size_t room = *job.max_uavs > flying.size() ? *job.max_uavs - flying.size() : 0;
+  if (room == 0 && !idle.empty() && !flying.empty() && seed % kHandOverEvery == 0) {
+    // Which UAVs fly is a choice too: an idle one takes over the route of a
+    // flying one (restricted() moves it), and the search goes on from there.
+    out[(seed / kHandOverEvery) % flying.size()] = idle[seed % idle.size()];
+    std::sort(out.begin(), out.end());
+    return out;
+  }
   for (std::size_t k = 0; k < std::min(room, idle.size()); ++k)
     out.push_back(idle[(seed + k) % idle.size()]);
   std::sort(out.begin(), out.end());
   return out;
 }
 
-// The job restricted to those vehicles (every destination stays: the
-// vehicles left out have none).
+// The job restricted to those vehicles. A flying vehicle left out hands its
+// route to the idle one that took its place (the only idle one in the set
+// when it is a hand-over), so every destination stays in the job.
 PlanJob restricted(const PlanJob& job, const std::vector<std::size_t>& vehicles) {
   PlanJob sub = job;
   sub.uavs.clear(), sub.vehicles.clear(), sub.routes.clear(), sub.headings.clear();
   sub.settled.clear();
+  std::vector<char> in(job.vehicles.size(), 0);
+  for (std::size_t v : vehicles)
+    in[v] = 1;
+  std::size_t handed = job.vehicles.size();  // the flying vehicle left out, if any
+  for (std::size_t v = 0; v < job.vehicles.size(); ++v) {
+    if (!in[v] && !job.routes[v].empty()) handed = v;
+  }
   for (std::size_t v : vehicles) {
+    const bool taker = handed < job.vehicles.size() && job.routes[v].empty();
+    const std::size_t from = taker ? handed : v;
     sub.uavs.push_back(job.uavs[v]);
     sub.vehicles.push_back(job.vehicles[v]);
-    sub.routes.push_back(job.routes[v]);
-    sub.headings.push_back(job.headings[v]);
-    sub.settled.push_back(job.settled[v]);
+    sub.routes.push_back(job.routes[from]);
+    sub.headings.push_back(job.headings[from]);
+    sub.settled.push_back(taker ? 0 : job.settled[v]);
   }
   return sub;
 }

@@ -14,6 +14,7 @@
 #include "core/geometry.hpp"
 #include "core/mst.hpp"
 #include "incremental/mission.hpp"
+#include "incremental/plan_search.hpp"
 #include "tests/oracle/fleet.hpp"
 
 using namespace uavroute;
@@ -299,4 +300,34 @@ TEST_CASE("capped mission: bad caps name max_uavs and create nothing", "[cap][er
     CHECK(e.field() == "max_uavs");
   }
   CHECK(m.uav_count() == 0);
+}
+
+TEST_CASE("capped mission: the optimiser searches only the UAVs it may fly", "[cap]") {
+  // p = 1 of two UAVs: u0 flies, far from its five destinations; u1 is
+  // idle next to them. A plain search keeps u1 out of its instance; one in
+  // four (seed 4 here) hands u0's route to u1 first.
+  PlanJob job;
+  job.max_uavs = 1;
+  job.uavs = {"u0", "u1"};
+  job.vehicles = {uav("u0", -5000, 0), uav("u1", 0, 0)};
+  for (std::uint32_t i = 0; i < 5; ++i) {
+    job.destinations.push_back(i + 10);
+    job.points.push_back({100.0 * i, 50.0 * (i % 2)});
+    job.priorities.push_back(1);
+  }
+  job.routes = {{0, 1, 2, 3, 4}, {}};
+  job.headings = {{0, 0, 0, 0, 0}, {}};
+  job.settled = {0, 0};
+  for (const std::uint64_t seed : {1, 2, 3, 4, 5, 8}) {
+    PlanSearchOptions o;
+    o.seed = seed;
+    o.iterations = 200;
+    o.seconds = 10.0;  // the iterations end it
+    const PlanSearchResult r = search_plan(job, o);
+    INFO("seed " << seed);
+    REQUIRE(r.routes.size() == 2);
+    const bool handed = seed % 4 == 0;
+    CHECK(r.routes[handed ? 0 : 1].empty());
+    CHECK(r.routes[handed ? 1 : 0].size() == 5);
+  }
 }
