@@ -29,7 +29,6 @@ namespace uavroute::detail {
 namespace {
 
 constexpr std::int64_t kEmpty = std::numeric_limits<std::int64_t>::min() / 8;  // the empty path
-constexpr std::int64_t kUnreached = std::numeric_limits<std::int64_t>::min();
 
 constexpr std::size_t kMaxFresh = 16;
 

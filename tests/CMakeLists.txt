@@ -68,8 +68,15 @@ target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental 
   uavroute_net uavroute_oracles uavroute_source_root PkgConfig::GeographicLib
   Catch2::Catch2
   uavroute_warnings)
-target_compile_definitions(uavroute_tests PRIVATE
-  UAVROUTE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" UAVROUTE_DOCS="${PROJECT_SOURCE_DIR}/docs")
+# The absolute paths the tests need are defined only for the files that use
+# them, so that every other file compiles to the same command in every clone
+# of the tree (and ccache shares it between clones). A new file that uses
+# one of them is added to its list here.
+set_source_files_properties(core/bounds_test.cpp core/dubins_test.cpp core/fixtures.cpp
+  server/formats_test.cpp PROPERTIES COMPILE_DEFINITIONS
+  UAVROUTE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+set_source_files_properties(server/protocol_examples_test.cpp PROPERTIES COMPILE_DEFINITIONS
+  UAVROUTE_DOCS="${PROJECT_SOURCE_DIR}/docs")
 catch_discover_tests(uavroute_tests)
 
 # A self-signed certificate for the Python client's TLS test.
@@ -99,8 +106,10 @@ add_executable(uavroute_e2e_tests test_main.cpp server/e2e_test.cpp server/e2e_s
 target_link_libraries(uavroute_e2e_tests PRIVATE uavroute_client uavroute_source_root SQLiteCpp OpenSSL::Crypto
   Catch2::Catch2
   uavroute_warnings)
-target_compile_definitions(uavroute_e2e_tests PRIVATE
-  UAVROUTED_BIN="$<TARGET_FILE:uavrouted>" UAVROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_source_files_properties(server/e2e_test.cpp server/e2e_store_test.cpp server/e2e_cap_test.cpp
+  server/server_process.cpp
+  PROPERTIES COMPILE_DEFINITIONS
+  "UAVROUTED_BIN=\"$<TARGET_FILE:uavrouted>\";UAVROUTE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_dependencies(uavroute_e2e_tests uavrouted)
 catch_discover_tests(uavroute_e2e_tests TEST_PREFIX "e2e/")
 if(TARGET uavroute-bench)
@@ -155,8 +164,9 @@ add_executable(uavroute_pg_tests test_main.cpp server/pg_store_test.cpp server/p
 target_include_directories(uavroute_pg_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(uavroute_pg_tests PRIVATE uavroute_server uavroute_client
   PkgConfig::libpqxx Catch2::Catch2 uavroute_warnings)
-target_compile_definitions(uavroute_pg_tests PRIVATE UAVROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  UAVROUTED_BIN="$<TARGET_FILE:uavrouted>")
+set_source_files_properties(server/pg_cluster.cpp server/pg_failover_test.cpp
+  PROPERTIES COMPILE_DEFINITIONS
+  "UAVROUTED_BIN=\"$<TARGET_FILE:uavrouted>\";UAVROUTE_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_dependencies(uavroute_pg_tests uavrouted)
 set(UAVROUTE_PG_STATE ${CMAKE_CURRENT_BINARY_DIR}/pg-cluster.state)
 add_test(NAME pg.start COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/server/pg_fixture.sh start

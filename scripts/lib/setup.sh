@@ -91,8 +91,10 @@ uavroute_build_sanitized() {
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
     export CCACHE_BASEDIR="$PWD"
   fi
+  # With debug information ccache hashes the compiler's working directory;
+  # mapped to "." it is the same in every clone, which then share the cache.
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-    "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+    "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -fdebug-prefix-map=$PWD=." \
     -DUAVROUTE_FUZZ=ON -DUAVROUTE_BUILD_BENCHMARKS=OFF -DUAVROUTE_WERROR=ON "${launcher[@]}"
   cmake --build build-asan -j"$(nproc)"
 }
@@ -107,12 +109,12 @@ uavroute_build_sanitized() {
 #   check reports any object as "invalid vptr" (on a cache miss it needs a
 #   descriptor of its own); the runtime does not let a suppression reach
 #   that report, and the release run covers the test;
-# - in the CI set (ci) also the end-to-end, PostgreSQL, CLI, Python and
-#   schema tests: they drive the same code through processes, and under
-#   the sanitizers they would take most of the CI time (UAVROUTE_SANITIZE=1
-#   runs them).
+# - in the CI set (ci) also the end-to-end, PostgreSQL, CLI, Python, schema
+#   and browser tests: they drive the same code through processes, and
+#   under the sanitizers they would take most of the CI time
+#   (UAVROUTE_SANITIZE=1 runs them; docs/testing.md has the figures).
 uavroute_sanitize_skipped() {
   local skip="100,000|^layers: |out of file descriptors, it keeps accepting"
-  [ "$1" = "ci" ] && skip="$skip|^e2e/|^pg[/.]|^cli\\.|^python\\.|^schema\\."
+  [ "$1" = "ci" ] && skip="$skip|^e2e/|^pg[/.]|^cli\\.|^python\\.|^schema\\.|^browser\\."
   echo "$skip"
 }

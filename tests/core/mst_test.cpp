@@ -9,8 +9,10 @@
 #include "core/error.hpp"
 #include "core/geometry.hpp"
 #include "core/mst.hpp"
+#include "tests/stream_length.hpp"
 
 using namespace uavroute;
+using uavroute::test::stream_length;
 
 namespace {
 
@@ -147,7 +149,7 @@ static void prim_agrees_with_geometric(std::size_t n) {
 
 TEST_CASE("mst: Prim and the geometric MST agree on 1,000 and 20,000 points", "[mst]") {
   prim_agrees_with_geometric(1000);
-  prim_agrees_with_geometric(20000);
+  prim_agrees_with_geometric(stream_length(std::size_t{20000}));
 }
 
 TEST_CASE("mst: Prim and the geometric MST agree on 100,000 points", "[mst][large]") {

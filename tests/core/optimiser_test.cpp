@@ -11,8 +11,10 @@
 #include "core/optimiser.hpp"
 #include "core/route_flight.hpp"
 #include "tests/oracle/fleet_exact.hpp"
+#include "tests/stream_length.hpp"
 
 using namespace uavroute;
+using uavroute::test::stream_length;
 
 namespace {
 
@@ -70,7 +72,7 @@ TEST_CASE("optimiser: never worse than its start, each destination once", "[opti
     Case c = random_case(rng, n, m, radius, trial % 4 == 1);
     const SearchInstance inst(c.vehicles, c.dests);
     OptimiserOptions o;
-    o.iterations = 300;
+    o.iterations = stream_length(300);
     o.time_limit = 0.0;
     o.seed = static_cast<std::uint64_t>(trial);
     const OptimiserResult r = optimise_plan(inst, c.start, o);
@@ -115,7 +117,7 @@ TEST_CASE("optimiser: ranges are never exceeded", "[optimiser]") {
       c.vehicles[v].max_length = fly_route(probe, v, c.start.routes[v]).length;
     const SearchInstance inst(c.vehicles, c.dests);
     OptimiserOptions o;
-    o.iterations = 300;
+    o.iterations = stream_length(300);
     o.time_limit = 0.0;
     const OptimiserResult r = optimise_plan(inst, c.start, o);
     REQUIRE(each_once(r, 60));

@@ -9,8 +9,10 @@
 #include "core/error.hpp"
 #include "core/routing.hpp"
 #include "incremental/forest.hpp"
+#include "tests/stream_length.hpp"
 
 using namespace uavroute;
+using uavroute::test::stream_length;
 
 namespace {
 
@@ -89,7 +91,7 @@ TEST_CASE("forest: 10,000 mixed changes, verified after each", "[incremental][fo
       }
     };
     const bool exact_edges = variant == 0 || variant == 3;
-    const int steps = variant == 0 ? 4000 : 2000;
+    const int steps = stream_length(variant == 0 ? 4000 : 2000);
     for (int step = 0; step < steps; ++step) {
       const int o = op(rng);
       INFO("variant " << variant << " step " << step << " op " << o);

@@ -8,8 +8,10 @@
 #include "core/error.hpp"
 #include "core/geometry.hpp"
 #include "incremental/mission.hpp"
+#include "tests/stream_length.hpp"
 
 using namespace uavroute;
+using uavroute::test::stream_length;
 
 namespace {
 
@@ -132,7 +134,8 @@ class MixedStream {
   explicit MixedStream(int variant) : variant_(variant), rng_(500 + variant) {}
 
   void run(bool improving) {
-    for (int step = 0; step < 2000; ++step) {
+    const int steps = stream_length(2000);
+    for (int step = 0; step < steps; ++step) {
       const int o = op_(rng_);
       INFO("variant " << variant_ << " step " << step << " op " << o);
       change(step, o);
@@ -284,7 +287,8 @@ TEST_CASE("mission: a large mission, verified periodically", "[incremental][miss
   m.add_destinations(batch);
   check_state(m);
   int next = 3000;
-  for (int step = 0; step < 2000; ++step) {
+  const int steps = stream_length(2000);
+  for (int step = 0; step < steps; ++step) {
     if (step % 2 == 0) {
       m.add_destinations({{"d" + std::to_string(next++), {u(rng), u(rng)}}});
     } else {
