@@ -65,9 +65,10 @@ void CtForest::compact_if_sparse() {
   std::vector<IncrementalForest::VertexSpec> specs;
   std::vector<VertexId> keys(live + 1, kNoVertex);
   VertexId id = 1;
+  const VertexId old_anchor = anchor_;
   for (auto& [key, v] : vertex_of_) {
-    specs.push_back({id, mst_.position(v), v == anchor_});
-    if (v == anchor_) anchor_ = id;
+    specs.push_back({id, mst_.position(v), v == old_anchor});
+    if (v == old_anchor) anchor_ = id;
     keys[id] = key;
     v = id++;
   }

@@ -386,6 +386,10 @@ class Mission {
   void range_gaps(VertexId z, std::uint32_t skip,
                   std::vector<std::pair<std::uint32_t, std::size_t>>& gaps,
                   const std::vector<char>* only = nullptr) const;
+  // Both ends of every route with stops and the gaps beside its stop
+  // nearest to z: where a full cap leaves z to go.
+  void flying_gaps(VertexId z, std::uint32_t skip,
+                   std::vector<std::pair<std::uint32_t, std::size_t>>& gaps) const;
   // Routes over their range lose stops (lowest priority first, then the one
   // whose removal saves most), which go elsewhere or are unassigned.
   void plan_keep_ranges(std::vector<std::string>& changed);

@@ -94,6 +94,14 @@ bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::ui
     }
   };
   search();
+  if (best_slot == kNoSlot && !can_open) {
+    // The places near z are all on idle UAVs a full cap keeps idle: the
+    // flying routes' ends and the gaps beside each one's stop nearest to z
+    // (O(N) once, only then), so that z is not left out for want of a look.
+    gaps.clear();
+    flying_gaps(z, skip, gaps);
+    search();
+  }
   if (best_slot == kNoSlot && ranged()) {
     gaps.clear();
     range_gaps(z, skip, gaps, only);
@@ -109,6 +117,25 @@ bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::ui
   flyer(u).insert(u.plan, z, best);
   changed.push_back(u.uav.id);
   return true;
+}
+
+void Mission::flying_gaps(VertexId z, std::uint32_t skip,
+                          std::vector<std::pair<std::uint32_t, std::size_t>>& gaps) const {
+  const Point at = forest_.position(z);
+  for (const std::string& id : uav_order_) {
+    const UavState& u = uav_by_id_.at(id);
+    if (u.slot == skip || u.plan.stops.empty()) continue;
+    gaps.emplace_back(u.slot, 0);
+    gaps.emplace_back(u.slot, u.plan.stops.size());
+    std::size_t nearest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < u.plan.stops.size(); ++i) {
+      const double d = distance(forest_.position(u.plan.stops[i]), at);
+      if (d < best) best = d, nearest = i;
+    }
+    gaps.emplace_back(u.slot, nearest);
+    gaps.emplace_back(u.slot, nearest + 1);
+  }
 }
 
 void Mission::plan_remove(VertexId z, std::vector<std::string>& changed) {

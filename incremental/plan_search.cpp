@@ -60,7 +60,10 @@ std::vector<std::size_t> searched_vehicles(const PlanJob& job, std::uint64_t see
   if (room == 0 && !idle.empty() && !flying.empty() && seed % kHandOverEvery == 0) {
     // Which UAVs fly is a choice too: an idle one takes over the route of a
     // flying one (restricted() moves it), and the search goes on from there.
-    out[(seed / kHandOverEvery) % flying.size()] = idle[seed % idle.size()];
+    // Both picks from the seed's bits above the hand-over's turn (the seed
+    // is a multiple of kHandOverEvery here), so every pair comes up.
+    const std::uint64_t turn = seed / kHandOverEvery;
+    out[turn % flying.size()] = idle[(turn / flying.size()) % idle.size()];
     std::sort(out.begin(), out.end());
     return out;
   }
@@ -106,7 +109,17 @@ PlanSearchResult search_plan(const PlanJob& job, const PlanSearchOptions& option
   PlanSearchResult sub = search_all(restricted(job, vehicles), options);
   PlanSearchResult out;
   out.cost = sub.cost;
-  out.improved = sub.improved;
+  // A hand-over's search starts from the handed plan, not the served one:
+  // that it found nothing better than the hand-over does not make the
+  // hand-over itself worthless. Offer it; apply_plan judges it against the
+  // served plan.
+  std::vector<char> in(job.vehicles.size(), 0);
+  for (std::size_t v : vehicles)
+    in[v] = 1;
+  bool handed = false;
+  for (std::size_t v = 0; v < job.vehicles.size(); ++v)
+    handed = handed || (!in[v] && !job.routes[v].empty());
+  out.improved = sub.improved || handed;
   out.routes.resize(job.vehicles.size());
   out.headings.resize(job.vehicles.size());
   for (std::size_t k = 0; k < vehicles.size(); ++k) {

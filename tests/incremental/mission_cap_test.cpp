@@ -331,3 +331,69 @@ TEST_CASE("capped mission: the optimiser searches only the UAVs it may fly", "[c
     CHECK(r.routes[handed ? 1 : 0].size() == 5);
   }
 }
+
+TEST_CASE("capped mission: a hand-over may give the route to any idle UAV, and is offered",
+          "[cap]") {
+  // p = 1 of three: u0 flies far from its five destinations, u1 is idle far
+  // away too, u2 idle next to them — the second idle UAV. Over the
+  // hand-over turns both idle UAVs must come up, and a hand-over to u2 is
+  // offered (improved) even when the search cannot better it: the five
+  // stops are already in their best order.
+  PlanJob job;
+  job.max_uavs = 1;
+  job.uavs = {"u0", "u1", "u2"};
+  job.vehicles = {uav("u0", -5000, 0), uav("u1", 0, -8000), uav("u2", 0, 0)};
+  for (std::uint32_t i = 0; i < 5; ++i) {
+    job.destinations.push_back(i + 10);
+    job.points.push_back({100.0 * i, 0.0});
+    job.priorities.push_back(1);
+  }
+  job.routes = {{0, 1, 2, 3, 4}, {}, {}};
+  job.headings = {{0, 0, 0, 0, 0}, {}, {}};
+  job.settled = {0, 0, 0};
+  int to_u1 = 0, to_u2 = 0;
+  for (std::uint64_t seed = 4; seed <= 32; seed += 4) {
+    PlanSearchOptions o;
+    o.seed = seed;
+    o.iterations = 50;
+    o.seconds = 10.0;  // the iterations end it
+    const PlanSearchResult r = search_plan(job, o);
+    INFO("seed " << seed);
+    REQUIRE(r.routes.size() == 3);
+    CHECK(r.routes[0].empty());  // every one of these seeds is a hand-over turn
+    if (!r.routes[1].empty()) ++to_u1;
+    if (!r.routes[2].empty()) {
+      ++to_u2;
+      CHECK(r.improved);
+    }
+  }
+  CHECK(to_u1 > 0);
+  CHECK(to_u2 > 0);
+}
+
+TEST_CASE("capped mission: a full cap still inserts next to parked UAVs", "[cap]") {
+  // p = 1: u0 flies a line of destinations far east; 25 UAVs are parked in
+  // a grid at the origin. A destination added in the middle of the grid
+  // has only parked UAVs around it: it goes into u0's route (the only one
+  // that may fly), not unassigned — which would make the change serve
+  // CT's routes instead of the plan (a second plan epoch).
+  CreateMission c;
+  c.max_uavs = 1;
+  c.uavs = {uav("u0", 20000, 0)};
+  for (int i = 0; i < 25; ++i)
+    c.uavs.push_back(uav("p" + std::to_string(i), 40.0 * (i % 5) - 80, 40.0 * (i / 5) - 80));
+  for (int i = 0; i < 8; ++i)
+    c.destinations.push_back({"d" + std::to_string(i), {20000.0 + 150.0 * i, 30.0 * (i % 2)}});
+  Mission m;
+  m.apply(c);
+  REQUIRE(m.routes({"u0"})[0].sequence.size() == 8);
+  const auto epoch = m.plan_epoch();
+  const ChangeResult r = m.add_destinations({{"z", {1.0, 1.0}}});
+  CHECK(m.plan_epoch() == epoch + 1);  // the add's own, no fallback
+  CHECK(m.unassigned().empty());
+  CHECK(r.changed_uavs == std::vector<std::string>{"u0"});
+  CHECK(m.routes({"u0"})[0].sequence.size() == 9);
+  const VerifyReport v = m.verify();
+  INFO(v.detail);
+  CHECK(v.ok);
+}
