@@ -7,6 +7,7 @@ add_library(uavroute_protocol STATIC
   read.cpp
   values_json.cpp
   routes_text.cpp
+  mission_json.cpp
   methods.cpp
   frame_json.cpp
   map_view.cpp
