@@ -6,6 +6,10 @@
 // Scenario A: one mission, 20 UAVs, N logged changes (adds of destinations,
 // a third of them cancelled later, and UAV pose reports), then a restart.
 // Scenario B: M missions of 2 UAVs and 20 destinations each, then a restart.
+// Scenario C: a capped mission (max_uavs 3, 20 UAVs, N destinations)
+// restored from its snapshot in process: the whole Mission::restore, and
+// CT's tree alone built at once (CtForest::build, what restore does) against
+// n insertions (what it did before), both followed by one update.
 // Prints the median and the spread (min–max) over R restarts of each store.
 #include <unistd.h>
 
@@ -18,6 +22,7 @@
 #include <vector>
 
 #include "bench/bench_support.hpp"
+#include "incremental/mission.hpp"
 #include "server/service.hpp"
 #include "server/store/sqlite_store.hpp"
 
@@ -36,12 +41,17 @@ constexpr const char* kDescription =
     "snapshots every 1,000 records (the server's default) and from one holding the\n"
     "whole log. Scenario B: M missions of 2 UAVs and 20 destinations. Prints, for\n"
     "each, when the server could listen (the store opened and checked) and when\n"
-    "every mission was restored and verified: median (min-max) over R restarts.";
+    "every mission was restored and verified: median (min-max) over R restarts.\n"
+    "Scenario C: a capped mission (max_uavs 3, 20 UAVs, N destinations, --capped)\n"
+    "restored from its snapshot R times in process; CT's tree built at once against\n"
+    "n insertions, each with one update, in the same run.";
 
 struct Options {
   int changes = 100000;
   int missions = 10000;
   int repeat = 5;
+  std::vector<int> capped = {1000, 10000};
+  bool capped_only = false;
 };
 
 double ms_since(Clock::time_point t0) {
@@ -154,7 +164,70 @@ void report(const char* what, const std::string& dir, int repeat) {
       total.front(), total.back(), static_cast<double>(bytes) / 1e6);
 }
 
+std::string spread(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%9.1f ms (%.1f–%.1f)", v[v.size() / 2], v.front(), v.back());
+  return buf;
+}
+
+void capped_restart(int n, int repeat) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> coord(0, 10000);
+  CreateMission c;
+  c.max_uavs = 3;
+  for (int u = 0; u < 20; ++u) {
+    Uav a;
+    a.id = "u" + std::to_string(u);
+    a.pose = {coord(rng), coord(rng), 0.0};
+    a.turn_radius = 50;
+    c.uavs.push_back(a);
+  }
+  for (int d = 0; d < n; ++d)
+    c.destinations.push_back({"d" + std::to_string(d), {coord(rng), coord(rng)}});
+  Mission live;
+  live.apply(c);
+  const MissionSnapshot s = live.snapshot();
+  std::vector<Point> anchors;
+  for (const auto& u : s.uavs)
+    anchors.push_back(u.anchor);
+  std::vector<std::pair<VertexId, Point>> keyed;
+  for (const auto& d : s.destinations)
+    keyed.emplace_back(d.vertex, d.destination.at);
+  std::vector<double> restore, inserted, built;
+  bool same = true, ok = true;
+  for (int i = 0; i < repeat; ++i) {
+    auto t0 = Clock::now();
+    Mission again = Mission::restore(s, {});
+    restore.push_back(ms_since(t0));
+    t0 = Clock::now();
+    CtForest by_insertion;
+    for (const auto& [key, at] : keyed)
+      by_insertion.add(key, at);
+    by_insertion.update(anchors, 3);
+    inserted.push_back(ms_since(t0));
+    t0 = Clock::now();
+    CtForest at_once = CtForest::build(keyed);
+    at_once.update(anchors, 3);
+    built.push_back(ms_since(t0));
+    same = same && at_once.weight() == by_insertion.weight();
+    if (i == 0) ok = again.verify().ok;
+  }
+  std::printf(
+      "  %6d destinations: restore %s; CT's tree by %d insertions %s, at once %s "
+      "(ratio %.1f); same tree %s, restored mission verifies %s\n",
+      n, spread(restore).c_str(), n, spread(inserted).c_str(), spread(built).c_str(),
+      quantile(inserted, 0.5) / std::max(1e-9, quantile(built, 0.5)), same ? "yes" : "NO",
+      ok ? "yes" : "NO");
+}
+
 int run(const Options& o) {
+  if (!o.capped.empty()) {
+    std::printf("a capped mission (max_uavs 3, 20 UAVs) restored from its snapshot:\n");
+    for (int n : o.capped)
+      capped_restart(n, o.repeat);
+  }
+  if (o.capped_only) return 0;
   const fs::path base =
       fs::temp_directory_path() / ("uavroute-restart-bench-" + std::to_string(::getpid()));
   fs::remove_all(base);
@@ -186,6 +259,10 @@ void add_restart_bench(CLI::App& app, cli::Context& ctx) {
   cmd->add_option("--repeat", o->repeat, "R, restarts of each store")
       ->check(cli::whole_number(1, 1000))
       ->capture_default_str();
+  cmd->add_option("--capped", o->capped, "N, destinations of each capped mission (scenario C)")
+      ->check(cli::whole_number(1, 1'000'000))
+      ->capture_default_str();
+  cmd->add_flag("--capped-only", o->capped_only, "only scenario C");
   cli::on_run(cmd, ctx, [o] { return run(*o); });
 }
 

@@ -23,6 +23,27 @@ void CtForest::add(VertexId key, Point p) {
   if (key_of_.size() <= v) key_of_.resize(v + 1, kNoVertex);
   key_of_[v] = key;
   vertex_of_.emplace(key, v);
+  tree_dirty_ = true;
+}
+
+CtForest CtForest::build(const std::vector<std::pair<VertexId, Point>>& destinations) {
+  // Ids 1..n in key order with the first as the anchor: what n add()s in
+  // key order into an empty forest number them (IncrementalForest::build
+  // gives the tree of that history, ties broken by the same ids).
+  CtForest ct;
+  std::vector<IncrementalForest::VertexSpec> specs;
+  specs.reserve(destinations.size());
+  ct.key_of_.assign(destinations.size() + 1, kNoVertex);
+  VertexId id = 1;
+  for (const auto& [key, p] : destinations) {
+    specs.push_back({id, p, id == 1});
+    ct.key_of_[id] = key;
+    ct.vertex_of_.emplace_hint(ct.vertex_of_.end(), key, id);
+    ++id;
+  }
+  if (!destinations.empty()) ct.anchor_ = 1;
+  ct.mst_ = IncrementalForest::build(specs);
+  return ct;
 }
 
 void CtForest::replace_anchor() {
@@ -42,6 +63,7 @@ void CtForest::replace_anchor() {
 }
 
 void CtForest::remove(VertexId key) {
+  tree_dirty_ = true;
   const auto it = vertex_of_.find(key);
   const VertexId v = it->second;
   if (v == anchor_ && vertex_of_.size() > 1) {
@@ -83,6 +105,8 @@ void CtForest::rekey(const std::function<VertexId(VertexId)>& fresh) {
     key_of_[v] = fresh(key);
   }
   vertex_of_ = std::move(again);
+  for (VertexId& k : keys_)
+    k = fresh(k);  // the order is kept: the dense indices stay valid
   for (auto& order : orders_) {
     for (VertexId& k : order)
       k = fresh(k);
@@ -90,41 +114,101 @@ void CtForest::rekey(const std::function<VertexId(VertexId)>& fresh) {
 }
 
 void CtForest::update(const std::vector<Point>& uavs, std::size_t max_uavs) {
-  const std::size_t n = vertex_of_.size(), m = uavs.size();
-  orders_.assign(m, {});
-  weight_ = 0.0;
-  if (n == 0 || m == 0) return;
-  // Dense indices in key order; the forest's edges among them.
-  std::vector<std::uint32_t> index(mst_.slot_count(), kNone);
-  std::vector<VertexId> keys;
-  std::vector<Point> points;
-  keys.reserve(n);
-  points.reserve(n);
-  for (const auto& [key, v] : vertex_of_) {
-    index[v] = static_cast<std::uint32_t>(keys.size());
-    keys.push_back(key);
-    points.push_back(mst_.position(v));
+  ++stats_.updates;
+  if (!tree_dirty_ && max_uavs == cap_ && uavs == uavs_) {
+    ++stats_.skipped;  // the same tree over the same root costs
+    return;
   }
-  std::vector<Edge> edges;
-  edges.reserve(n - 1);
+  if (tree_dirty_) {
+    read_tree();
+    all_root_costs(uavs);
+    ++stats_.tree_reads;
+  } else if (uavs.size() == uavs_.size()) {
+    moved_root_costs(uavs);  // max_uavs alone may have changed: then none moved
+    ++stats_.partial_costs;
+  } else {
+    all_root_costs(uavs);  // a UAV came or went: every index shifts
+    ++stats_.partial_costs;
+  }
+  tree_dirty_ = false;
+  uavs_ = uavs;
+  cap_ = max_uavs;
+  solve(uavs.size(), max_uavs);
+}
+
+void CtForest::read_tree() {
+  // Dense indices in key order; the forest's edges among them.
+  const std::size_t n = vertex_of_.size();
+  std::vector<std::uint32_t> index(mst_.slot_count(), kNone);
+  keys_.clear();
+  points_.clear();
+  keys_.reserve(n);
+  points_.reserve(n);
+  for (const auto& [key, v] : vertex_of_) {
+    index[v] = static_cast<std::uint32_t>(keys_.size());
+    keys_.push_back(key);
+    points_.push_back(mst_.position(v));
+  }
+  edges_.clear();
+  edges_.reserve(n == 0 ? 0 : n - 1);
   for (const auto& [key, v] : vertex_of_) {
     for (VertexId w : mst_.neighbours(v)) {
       if (w == IncrementalForest::kRoot || index[w] < index[v]) continue;
-      edges.push_back(make_edge(index[v], index[w], distance(points[index[v]], points[index[w]])));
+      edges_.push_back(
+          make_edge(index[v], index[w], distance(points_[index[v]], points_[index[w]])));
     }
   }
+}
+
+void CtForest::all_root_costs(const std::vector<Point>& uavs) {
   // Each destination's root edge: to its nearest UAV (the first on ties,
   // as solve_ct).
-  std::vector<Length> root_cost(n, std::numeric_limits<Length>::infinity());
-  std::vector<std::uint32_t> root_uav(n, 0);
+  const std::size_t n = points_.size();
+  root_cost_.assign(n, std::numeric_limits<Length>::infinity());
+  root_uav_.assign(n, 0);
   for (std::size_t v = 0; v < n; ++v) {
-    for (std::size_t u = 0; u < m; ++u) {
-      const Length c = distance(uavs[u], points[v]);
-      if (c < root_cost[v]) root_cost[v] = c, root_uav[v] = static_cast<std::uint32_t>(u);
+    for (std::size_t u = 0; u < uavs.size(); ++u) {
+      const Length c = distance(uavs[u], points_[v]);
+      if (c < root_cost_[v]) root_cost_[v] = c, root_uav_[v] = static_cast<std::uint32_t>(u);
     }
   }
+}
+
+void CtForest::moved_root_costs(const std::vector<Point>& uavs) {
+  // The same UAVs, some of them re-anchored. A destination whose nearest
+  // UAV moved looks at all of them again; any other keeps its nearest
+  // unless a moved one is now nearer (or as near and first).
+  std::vector<std::uint32_t> moved;
+  std::vector<char> is_moved(uavs.size(), 0);
+  for (std::size_t u = 0; u < uavs.size(); ++u) {
+    if (!(uavs[u] == uavs_[u])) moved.push_back(static_cast<std::uint32_t>(u)), is_moved[u] = 1;
+  }
+  if (moved.empty()) return;
+  for (std::size_t v = 0; v < points_.size(); ++v) {
+    if (is_moved[root_uav_[v]]) {
+      root_cost_[v] = std::numeric_limits<Length>::infinity();
+      for (std::size_t u = 0; u < uavs.size(); ++u) {
+        const Length c = distance(uavs[u], points_[v]);
+        if (c < root_cost_[v]) root_cost_[v] = c, root_uav_[v] = static_cast<std::uint32_t>(u);
+      }
+      continue;
+    }
+    for (std::uint32_t u : moved) {
+      const Length c = distance(uavs[u], points_[v]);
+      if (c < root_cost_[v] || (c == root_cost_[v] && u < root_uav_[v])) {
+        root_cost_[v] = c, root_uav_[v] = u;
+      }
+    }
+  }
+}
+
+void CtForest::solve(std::size_t uav_count, std::size_t max_uavs) {
+  const std::size_t n = keys_.size();
+  orders_.assign(uav_count, {});
+  weight_ = 0.0;
+  if (n == 0 || uav_count == 0) return;
   const RootDegreeTree tree =
-      min_spanning_tree_root_degree(n, std::move(edges), root_cost, max_uavs, "max_uavs");
+      min_spanning_tree_root_degree(n, edges_, root_cost_, max_uavs, "max_uavs");
   weight_ = tree.weight;
   // Each root child's subtree, in preorder with children by key, goes to
   // the UAV of its root edge.
@@ -137,12 +221,12 @@ void CtForest::update(const std::vector<Point>& uavs, std::size_t max_uavs) {
     std::sort(a.begin(), a.end(), std::greater<>());           // smallest popped first
   std::vector<std::pair<std::uint32_t, std::uint32_t>> stack;  // (vertex, from)
   for (VertexId c : tree.root_children) {
-    std::vector<VertexId>& order = orders_[root_uav[c]];
+    std::vector<VertexId>& order = orders_[root_uav_[c]];
     stack.emplace_back(static_cast<std::uint32_t>(c), kNone);
     while (!stack.empty()) {
       const auto [v, from] = stack.back();
       stack.pop_back();
-      order.push_back(keys[v]);
+      order.push_back(keys_[v]);
       for (std::uint32_t w : adj[v]) {
         if (w != from) stack.emplace_back(w, v);
       }

@@ -20,13 +20,21 @@
 // A change therefore costs the forest's local update (Delaunay neighbours,
 // as the mission's own forest), then update(): O(n) to read the tree,
 // O(m·n) root costs and O(p·n) exchanges, never a triangulation or an MST
-// built from scratch. Keys are the mission's destination vertices; every
-// order below (root children, children in the preorders, ties in the
-// exchanges) is by key.
+// built from scratch. update() does only what the change needs: nothing
+// when neither the destinations (their MST) nor the anchors nor the cap
+// changed since the last one (a pose report that keeps the anchor, a home,
+// a battery level); without a destination change the tree is not read
+// again, and when only some anchors moved only their root costs are
+// recomputed (O(k·n) for k moved UAVs). stats() counts each case. A
+// restart builds the MST of all destinations at once (build()). Keys are
+// the mission's destination vertices; every order below (root children,
+// children in the preorders, ties in the exchanges) is by key.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "incremental/forest.hpp"
@@ -35,6 +43,22 @@ namespace uavroute {
 
 class CtForest {
  public:
+  /// What update() did, counted since construction.
+  struct Stats {
+    std::uint64_t updates = 0;     // calls of update()
+    std::uint64_t skipped = 0;     // nothing changed: the tree and orders kept as they were
+    std::uint64_t tree_reads = 0;  // destinations changed: the MST read again, all root costs
+    // The destinations as they were: the MST not read again, the root costs
+    // of the anchors that moved recomputed (all of them when a UAV came or
+    // went), then the exchanges.
+    std::uint64_t partial_costs = 0;
+  };
+
+  /// The destinations (keys, sorted and distinct, with their points) at
+  /// once: the MST built from scratch (Delaunay edges, Kruskal) rather than
+  /// by n insertions; the same forest as add() in key order gives.
+  static CtForest build(const std::vector<std::pair<VertexId, Point>>& destinations);
+
   /// A destination (the mission's vertex `key`) at p.
   void add(VertexId key, Point p);
   /// A destination leaves.
@@ -54,6 +78,8 @@ class CtForest {
   /// The destinations' MST weight (the maintained forest's).
   Length mst_weight() const { return mst_.weight(); }
 
+  const Stats& stats() const { return stats_; }
+
   /// T from scratch: solve_ct's tree over the same UAVs, destinations (in
   /// key order) and cap (verification).
   Length rebuilt_weight(const std::vector<Point>& uavs, std::size_t max_uavs) const;
@@ -61,6 +87,13 @@ class CtForest {
  private:
   void replace_anchor();
   void compact_if_sparse();
+  // The parts of update(): the MST as dense edges in key order; the root
+  // costs (all of them, or those of the anchors that moved); the exchange
+  // method and the orders.
+  void read_tree();
+  void all_root_costs(const std::vector<Point>& uavs);
+  void moved_root_costs(const std::vector<Point>& uavs);
+  void solve(std::size_t uav_count, std::size_t max_uavs);
 
   IncrementalForest mst_;
   std::map<VertexId, VertexId> vertex_of_;  // key → forest vertex, sorted by key
@@ -68,6 +101,16 @@ class CtForest {
   VertexId anchor_ = kNoVertex;             // the forest vertex standing as its UAV
   Length weight_ = 0.0;
   std::vector<std::vector<VertexId>> orders_;
+  // What the last update() worked from: valid while !tree_dirty_.
+  bool tree_dirty_ = true;  // a destination came or went since
+  std::vector<Point> uavs_;
+  std::size_t cap_ = 0;
+  std::vector<VertexId> keys_;  // dense index → key, increasing
+  std::vector<Point> points_;
+  std::vector<Edge> edges_;  // the MST over dense indices
+  std::vector<Length> root_cost_;
+  std::vector<std::uint32_t> root_uav_;
+  Stats stats_;
 };
 
 }  // namespace uavroute

@@ -121,6 +121,9 @@ class Mission {
   const std::optional<std::size_t>& max_uavs() const { return max_uavs_; }
   /// UAVs whose served route has stops (at most max_uavs).
   std::size_t flying() const;
+  /// A capped mission's CT tree (its orders keyed by destination vertex, in
+  /// the UAVs' order), for tests and diagnostics.
+  const CtForest& ct_forest() const { return ct_; }
   // Landing sites (mission_landing.cpp). The first makes this a mission
   // with landing sites (mission.create with terminals).
   ChangeResult apply_start_landing(const std::vector<Terminal>& terminals);

@@ -72,9 +72,14 @@ Mission Mission::restore(const MissionSnapshot& s, Options options) {
     m.dest_by_id_.emplace(d.destination.id, DestState{d.destination, v});
   }
   m.max_uavs_ = s.max_uavs;
-  if (m.capped()) {  // CT's tree over the destinations' MST, built afresh
+  if (m.capped()) {  // CT's tree over the destinations' MST, built afresh at once
+    std::vector<std::pair<VertexId, Point>> keyed;
+    keyed.reserve(s.destinations.size());
     for (const auto& d : s.destinations)
-      m.ct_.add(fresh(d.vertex), d.destination.at);
+      keyed.emplace_back(fresh(d.vertex), d.destination.at);
+    std::sort(keyed.begin(), keyed.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    m.ct_ = CtForest::build(keyed);
   }
   for (const auto& e : s.uavs) {
     const VertexId v = fresh(e.vertex);

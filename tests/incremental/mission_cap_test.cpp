@@ -15,35 +15,13 @@
 #include "core/mst.hpp"
 #include "incremental/mission.hpp"
 #include "incremental/plan_search.hpp"
+#include "tests/incremental/cap_stream.hpp"
 #include "tests/oracle/fleet.hpp"
 
 using namespace uavroute;
+using namespace uavroute::cap_test;
 
 namespace {
-
-Uav uav(const std::string& id, double x, double y, double h = 0.0, double r = 20.0) {
-  Uav u;
-  u.id = id;
-  u.pose = {x, y, h};
-  u.turn_radius = r;
-  return u;
-}
-
-// CT's tree weight from scratch, independently of the mission's code: the
-// destinations' MST (core's Euclidean MST), root costs to the nearest
-// anchor, the exchange method.
-Length ct_weight_from_scratch(const MissionSnapshot& s, std::size_t p) {
-  std::vector<Point> dests;
-  for (const auto& d : s.destinations)
-    dests.push_back(d.destination.at);
-  if (dests.empty() || s.uavs.empty()) return 0.0;
-  std::vector<Length> root(dests.size(), std::numeric_limits<Length>::infinity());
-  for (std::size_t v = 0; v < dests.size(); ++v) {
-    for (const auto& u : s.uavs)
-      root[v] = std::min(root[v], distance(u.anchor, dests[v]));
-  }
-  return min_spanning_tree_root_degree(dests.size(), euclidean_mst(dests).edges, root, p).weight;
-}
 
 std::size_t flying(const Mission& m) {
   std::size_t n = 0;
@@ -54,8 +32,9 @@ std::size_t flying(const Mission& m) {
 
 // After every change: verify (CT's weight equals solve_ct's, the cached
 // fallback routes are CT's flown afresh, served <= them, every destination
-// once, the cap on served and fallback routes), the weight equals a tree
-// built here from scratch, and at most p routes have stops.
+// once, the cap on served and fallback routes), the weight (and the orders,
+// where no trees tie) equal a tree built here from scratch, and at most p
+// routes have stops.
 void check_cap(Mission& m, std::size_t p) {
   const VerifyReport r = m.verify();
   INFO(r.detail);
@@ -65,85 +44,14 @@ void check_cap(Mission& m, std::size_t p) {
   REQUIRE_FALSE(r.replaced);
   REQUIRE(r.served_cost <= r.mva_cost + 1e-9 * std::max(1.0, r.mva_cost));
   REQUIRE(r.incremental_weight ==
-          Approx(ct_weight_from_scratch(m.snapshot(), p)).epsilon(1e-9).margin(1e-9));
+          Approx(ct_from_scratch(m.snapshot(), p).weight).epsilon(1e-9).margin(1e-9));
+  check_ct_differential(m, p);
   REQUIRE(flying(m) <= p);
   REQUIRE(m.flying() == flying(m));
   std::size_t covered = 0;
   for (const auto& route : m.routes())
     covered += route.sequence.size();
   REQUIRE(covered + m.unassigned_count() == m.destination_count());
-}
-
-// One random change of a stream: adds (some at a point already used),
-// removes, visits, small and far pose reports, UAVs in and out, homes.
-void random_change(Mission& m, std::mt19937_64& rng, int& next_id, std::vector<std::string>& ds,
-                   std::vector<std::string>& us) {
-  std::uniform_real_distribution<double> xy(0.0, 2000.0), h(-3.0, 3.0);
-  const int op = static_cast<int>(rng() % 10);
-  const auto pick = [&](const std::vector<std::string>& v) { return v[rng() % v.size()]; };
-  if (op < 4 || ds.empty()) {
-    std::vector<Destination> add;
-    for (int k = 0; k < 1 + static_cast<int>(rng() % 3); ++k) {
-      const std::string id = "d" + std::to_string(next_id++);
-      const bool twin = !ds.empty() && rng() % 5 == 0;  // a point already used
-      Point at{xy(rng), xy(rng)};
-      if (twin) at = m.snapshot().destinations.front().destination.at;
-      add.push_back({id, at});
-      ds.push_back(id);
-    }
-    m.add_destinations(add);
-  } else if (op == 4) {
-    const std::string id = pick(ds);
-    m.remove_destinations({id});
-    ds.erase(std::find(ds.begin(), ds.end(), id));
-  } else if (op == 5) {
-    // The UAV with a route reports its first stop visited, from near it.
-    for (const auto& r : m.routes()) {
-      if (r.sequence.empty()) continue;
-      const std::string d = r.sequence.front();
-      m.update_uav(r.uav, {xy(rng), xy(rng), h(rng)}, {d});
-      ds.erase(std::find(ds.begin(), ds.end(), d));
-      break;
-    }
-  } else if (op == 6) {
-    const std::string id = pick(us);
-    const auto snap = m.snapshot();
-    const auto it = std::find_if(snap.uavs.begin(), snap.uavs.end(),
-                                 [&](const auto& e) { return e.uav.id == id; });
-    const bool far = rng() % 2 == 0;
-    const Pose at = far ? Pose{xy(rng), xy(rng), h(rng)}
-                        : Pose{it->uav.pose.x + 0.3, it->uav.pose.y, it->uav.pose.heading};
-    m.update_uav(id, at);
-  } else if (op == 7) {
-    const std::string id = "u" + std::to_string(next_id++);
-    m.add_uav(uav(id, xy(rng), xy(rng), h(rng)));
-    us.push_back(id);
-  } else if (op == 8 && us.size() > 1) {
-    const std::string id = pick(us);
-    m.remove_uav(id);
-    us.erase(std::find(us.begin(), us.end(), id));
-  } else {
-    m.set_home(pick(us), {xy(rng), xy(rng), h(rng)});
-  }
-}
-
-Mission capped_mission(std::size_t p, std::size_t uavs, std::size_t dests, std::uint64_t seed,
-                       std::vector<std::string>& ds, std::vector<std::string>& us) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> xy(0.0, 2000.0);
-  CreateMission c;
-  c.max_uavs = p;
-  for (std::size_t i = 0; i < uavs; ++i) {
-    c.uavs.push_back(uav("u" + std::to_string(i), xy(rng), xy(rng)));
-    us.push_back(c.uavs.back().id);
-  }
-  for (std::size_t i = 0; i < dests; ++i) {
-    c.destinations.push_back({"s" + std::to_string(i), {xy(rng), xy(rng)}});
-    ds.push_back(c.destinations.back().id);
-  }
-  Mission m;
-  m.apply(c);
-  return m;
 }
 
 }  // namespace
@@ -267,6 +175,10 @@ TEST_CASE("capped mission: a restore rebuilds the same certificate and keeps the
   REQUIRE(s.max_uavs == std::size_t{2});
   Mission again = Mission::restore(s, {});
   REQUIRE(again.max_uavs() == std::size_t{2});
+  // CT's tree built at once and read once; the same tree as the live one.
+  REQUIRE(again.ct_forest().stats().tree_reads == 1);
+  REQUIRE(again.ct_forest().weight() == Approx(m.ct_forest().weight()).epsilon(1e-9));
+  check_ct_differential(again, 2);
   REQUIRE(again.version() == m.version());
   REQUIRE(again.lower_bound() == Approx(m.lower_bound()).epsilon(1e-9));
   REQUIRE(again.mva_cost() == Approx(m.mva_cost()).epsilon(1e-9));
