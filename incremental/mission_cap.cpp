@@ -63,7 +63,8 @@ void Mission::verify_cap(VerifyReport& r, std::vector<MvaRoute>& fallbacks) cons
   const std::vector<Point> at = anchors();
   r.incremental_weight = ct_.weight();
   r.rebuilt_weight = ct_.rebuilt_weight(at, *max_uavs_);
-  r.weight_match = close(r.incremental_weight, r.rebuilt_weight);
+  r.ct_weight_match = close(r.incremental_weight, r.rebuilt_weight);
+  r.weight_match = r.ct_weight_match;  // and the MVA forest's, in verify()
   std::size_t fallback_flying = 0;
   for (std::size_t i = 0; i < uav_order_.size(); ++i) {
     MvaRoute fresh;

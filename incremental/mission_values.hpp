@@ -94,6 +94,16 @@ struct VerifyReport {
   // max_uavs routes have stops, served and fallback alike.
   bool capped = false;
   bool within_cap = true;
+  // The weights, each check in its own field: the MVA forest's (the
+  // maintained forest against one rebuilt, every mission) and CT's tree's
+  // (incremental against solve_ct's, a capped mission; true otherwise).
+  // weight_match is all of the mission's weight checks at once (CF's too,
+  // with landing sites); incremental_weight and rebuilt_weight are the
+  // certificate's (CF's forest, CT's tree, or the MVA forest).
+  bool forest_weight_match = false;
+  bool ct_weight_match = true;
+  Length forest_weight = 0.0;
+  Length forest_rebuilt_weight = 0.0;
   Length incremental_weight = 0.0;
   Length rebuilt_weight = 0.0;
   Length served_cost = 0.0;     // total length
@@ -103,5 +113,11 @@ struct VerifyReport {
   bool replaced = false;        // the rebuilt state replaced the incremental one
   std::string detail;           // what differed, when something did
 };
+
+/// ok from a report's checks: true when every one of them passed.
+bool verify_passed(const VerifyReport& r);
+/// The failed checks of a report, each named ("weights differ; ..."); empty
+/// when it passed.
+std::string verify_failures(const VerifyReport& r);
 
 }  // namespace uavroute

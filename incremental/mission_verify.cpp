@@ -22,6 +22,29 @@ bool close(Length a, Length b) {
 
 }  // namespace
 
+bool verify_passed(const VerifyReport& r) {
+  return r.edges_match && r.weight_match && r.forest_weight_match && r.ct_weight_match &&
+         r.allocation_match && r.mva_cache_match && r.plan_flown_match && r.within_ranges &&
+         r.served_within_mva && r.destinations_once && r.bound_within_cost && r.certificate_ok &&
+         r.within_cap;
+}
+
+std::string verify_failures(const VerifyReport& r) {
+  return std::string(r.edges_match ? "" : "edges differ; ") +
+         (r.weight_match ? "" : "weights differ; ") +
+         (r.forest_weight_match ? "" : "the MVA forest's weight differs from a rebuilt one; ") +
+         (r.ct_weight_match ? "" : "CT's tree's weight differs from solve_ct's; ") +
+         (r.allocation_match ? "" : "allocation differs; ") +
+         (r.mva_cache_match ? "" : "cached MVA routes differ; ") +
+         (r.plan_flown_match ? "" : "served legs differ from their flight; ") +
+         (r.within_ranges ? "" : "a route breaks its range; ") +
+         (r.served_within_mva ? "" : "served plan worse than MVA's; ") +
+         (r.destinations_once ? "" : "a destination is not in exactly one route; ") +
+         (r.bound_within_cost ? "" : "lower bound above the served cost; ") +
+         (r.certificate_ok ? "" : "the constrained forest fails its certificate; ") +
+         (r.within_cap ? "" : "more routes with stops than max_uavs; ");
+}
+
 void Mission::verify_landing(VerifyReport& r, std::vector<MvaRoute>& fallbacks) const {
   // The constrained forest solved from scratch on the same instance: the
   // same integer weight (forests of equal weight may differ on ties), and
@@ -103,7 +126,10 @@ VerifyReport Mission::verify() {
   r.edges_match = rebuilt.size() == mine.edges.size();
   for (std::size_t i = 0; r.edges_match && i < rebuilt.size(); ++i)
     r.edges_match = rebuilt[i].u == mine.edges[i].u && rebuilt[i].v == mine.edges[i].v;
-  r.weight_match = close(r.incremental_weight, r.rebuilt_weight);  // landing: CF's, below
+  r.forest_weight = r.incremental_weight;
+  r.forest_rebuilt_weight = r.rebuilt_weight;
+  r.forest_weight_match = close(r.forest_weight, r.forest_rebuilt_weight);
+  r.weight_match = r.forest_weight_match;  // landing: CF's, capped: CT's, below
   // MVA's routes on the rebuilt forest, compared both ways with the cached
   // ones: the same sequence, the same length.
   r.allocation_match = true;
@@ -114,6 +140,7 @@ VerifyReport Mission::verify() {
   std::vector<MvaRoute> fallbacks;
   if (landing_) verify_landing(r, fallbacks);
   if (capped()) verify_cap(r, fallbacks);
+  r.weight_match = r.weight_match && r.forest_weight_match;  // the certificate's and MVA's
   const bool fallback = (landing_ && !landing_forest_.empty()) || capped();
   for (std::size_t i = 0; i < uav_order_.size(); ++i)
     verify_uav(uav_by_id_.at(uav_order_[i]), rebuilt, r, served,
@@ -139,21 +166,9 @@ VerifyReport Mission::verify() {
       r.destinations_once && out == unassigned_.size() && total_served + out == dest_by_id_.size();
   const double objective = objective_cost();
   r.bound_within_cost = lower_bound() <= objective + 1e-9 * std::max(1.0, objective);
-  r.ok = r.edges_match && r.weight_match && r.allocation_match && r.mva_cache_match &&
-         r.plan_flown_match && r.within_ranges && r.served_within_mva && r.destinations_once &&
-         r.bound_within_cost && r.certificate_ok && r.within_cap;
+  r.ok = verify_passed(r);
   if (!r.ok) {
-    r.detail += std::string(r.edges_match ? "" : "edges differ; ") +
-                (r.weight_match ? "" : "weights differ; ") +
-                (r.allocation_match ? "" : "allocation differs; ") +
-                (r.mva_cache_match ? "" : "cached MVA routes differ; ") +
-                (r.plan_flown_match ? "" : "served legs differ from their flight; ") +
-                (r.within_ranges ? "" : "a route breaks its range; ") +
-                (r.served_within_mva ? "" : "served plan worse than MVA's; ") +
-                (r.destinations_once ? "" : "a destination is not in exactly one route; ") +
-                (r.bound_within_cost ? "" : "lower bound above the served cost; ") +
-                (r.certificate_ok ? "" : "the constrained forest fails its certificate; ") +
-                (r.within_cap ? "" : "more routes with stops than max_uavs; ");
+    r.detail += verify_failures(r);
     rebuild_from_scratch();
     r.replaced = true;
   }

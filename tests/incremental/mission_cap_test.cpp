@@ -185,6 +185,55 @@ TEST_CASE("capped mission: a restore rebuilds the same certificate and keeps the
   check_cap(again, 2);
 }
 
+TEST_CASE("capped mission: verify checks the MVA forest's weight and CT's apart, ok only with both",
+          "[cap]") {
+  // A good capped mission passes both, each in its own field: the MVA
+  // forest (maintained against rebuilt, as without a cap) and CT's tree
+  // (incremental against solve_ct's); T >= W. No change can make one of
+  // them fail alone, so each is failed alone in a copy of the report: ok
+  // (verify_passed, what verify() sets ok from) fails and the failure is
+  // named.
+  std::vector<std::string> ds, us;
+  Mission m = capped_mission(2, 5, 40, 3, ds, us);
+  std::mt19937_64 rng(9);
+  int next_id = 3000;
+  for (int step = 0; step < 20; ++step)
+    random_change(m, rng, next_id, ds, us);
+  const VerifyReport r = m.verify();
+  INFO(r.detail);
+  REQUIRE(r.ok);
+  REQUIRE(r.forest_weight_match);
+  REQUIRE(r.ct_weight_match);
+  REQUIRE(r.weight_match);
+  REQUIRE(r.forest_weight == Approx(r.forest_rebuilt_weight).epsilon(1e-9));
+  REQUIRE(r.incremental_weight == Approx(m.ct_forest().weight()).epsilon(1e-12));
+  REQUIRE(r.forest_weight <= r.incremental_weight + 1e-9 * std::max(1.0, r.incremental_weight));
+  REQUIRE(r.forest_weight < r.incremental_weight);  // the cap binds: 2 of 5 UAVs
+  REQUIRE(verify_passed(r));
+  REQUIRE(verify_failures(r).empty());
+  VerifyReport forest_off = r;
+  forest_off.forest_weight_match = false;
+  CHECK_FALSE(verify_passed(forest_off));
+  CHECK(verify_failures(forest_off).find("MVA forest") != std::string::npos);
+  CHECK(verify_failures(forest_off).find("CT's tree") == std::string::npos);
+  VerifyReport ct_off = r;
+  ct_off.ct_weight_match = false;
+  CHECK_FALSE(verify_passed(ct_off));
+  CHECK(verify_failures(ct_off).find("CT's tree") != std::string::npos);
+  CHECK(verify_failures(ct_off).find("MVA forest") == std::string::npos);
+  // Without a cap there is no CT check; the MVA forest's is the certificate's.
+  CreateMission c;
+  c.uavs = {uav("a", 0, 0), uav("b", 900, 0)};
+  c.destinations = {{"p", {100, 50}}, {"q", {800, 40}}, {"r", {450, 300}}};
+  Mission plain;
+  plain.apply(c);
+  const VerifyReport v = plain.verify();
+  CHECK(v.ok);
+  CHECK(v.forest_weight_match);
+  CHECK(v.ct_weight_match);
+  CHECK(v.forest_weight == v.incremental_weight);
+}
+
 TEST_CASE("capped mission: bad caps name max_uavs and create nothing", "[cap][errors]") {
   for (const std::size_t bad : {std::size_t{0}, std::size_t{10001}}) {
     CreateMission c;

@@ -73,6 +73,13 @@ TEST_CASE("capped mission over JSON-RPC: the cap is kept and shown", "[server][c
   CHECK(v["ok"] == true);
   CHECK(v["capped"] == true);
   CHECK(v["within_cap"] == true);
+  // Both weight checks, each in its own field: the MVA forest's and CT's.
+  CHECK(v["forest_weight_match"] == true);
+  CHECK(v["ct_weight_match"] == true);
+  CHECK(v["weight_match"] == true);
+  CHECK(v["forest_weight"].get<double>() ==
+        Approx(v["forest_rebuilt_weight"].get<double>()).epsilon(1e-9));
+  CHECK(v["forest_weight"].get<double>() <= v["incremental_weight"].get<double>() + 1e-6);
   CHECK(v["served_cost"].get<double>() <= v["mva_cost"].get<double>() + 1e-6);
   // A mission without a cap shows none.
   REQUIRE(call(s, "mission.create", {{"mission", "plain"}}).contains("result"));
