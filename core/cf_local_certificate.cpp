@@ -110,9 +110,33 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) : mats(cf_matroids(p)) {
   at.resize(nv);
   for (VertexId v = 0; v < nv; ++v)
     at[v] = p.at(v);
+  // By x: counted into nv buckets of equal width, then an insertion sort of
+  // what is left out of order (O(N) for points of bounded density, the
+  // case of a mission; still exact for any other).
   by_x.resize(nv);
-  std::iota(by_x.begin(), by_x.end(), VertexId{0});
-  std::sort(by_x.begin(), by_x.end(), [&](VertexId u, VertexId v) { return at[u].x < at[v].x; });
+  double lo = 0.0, hi = 0.0;
+  for (VertexId v = 0; v < nv; ++v) {
+    lo = v == 0 ? at[v].x : std::min(lo, at[v].x);
+    hi = v == 0 ? at[v].x : std::max(hi, at[v].x);
+  }
+  const double width = hi > lo ? (hi - lo) / static_cast<double>(nv) : 1.0;
+  auto bucket = [&](VertexId v) {
+    return std::min(nv - 1, static_cast<std::size_t>((at[v].x - lo) / width));
+  };
+  std::vector<std::size_t> start(nv + 1, 0);
+  for (VertexId v = 0; v < nv; ++v)
+    ++start[bucket(v) + 1];
+  for (std::size_t b = 0; b < nv; ++b)
+    start[b + 1] += start[b];
+  for (VertexId v = 0; v < nv; ++v)
+    by_x[start[bucket(v)]++] = v;
+  for (std::size_t i = 1; i < nv; ++i) {
+    const VertexId v = by_x[i];
+    std::size_t j = i;
+    for (; j > 0 && at[by_x[j - 1]].x > at[v].x; --j)
+      by_x[j] = by_x[j - 1];
+    by_x[j] = v;
+  }
   xs.resize(nv);
   for (std::size_t i = 0; i < nv; ++i)
     xs[i] = at[by_x[i]].x;

@@ -72,13 +72,17 @@ std::optional<Change> one_destination(const CfPoints& points, const ConstrainedF
 }
 
 // The forest of edges `edges` with splits `w1`, sorted, summed, with each
-// depot's terminal.
+// depot's terminal. The previous edges come first, still in edge order
+// (renumbering is monotone and keeps their lengths), the few new ones
+// last: the sorted prefix is merged with the rest sorted, O(N + k log k).
 ConstrainedForest finish(const CfPoints& p, std::vector<Edge> edges, std::vector<std::int64_t> w1,
                          double scale) {
   std::vector<std::size_t> order(edges.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t x, std::size_t y) { return edge_less(edges[x], edges[y]); });
+  const auto less = [&](std::size_t x, std::size_t y) { return edge_less(edges[x], edges[y]); };
+  const auto sorted_end = std::is_sorted_until(order.begin(), order.end(), less);
+  std::sort(sorted_end, order.end(), less);
+  std::inplace_merge(order.begin(), sorted_end, order.end(), less);
   ConstrainedForest f;
   f.scale = scale;
   for (std::size_t i : order) {
@@ -91,40 +95,73 @@ ConstrainedForest finish(const CfPoints& p, std::vector<Edge> edges, std::vector
   return f;
 }
 
-// The vertices reached from `from` over `adj` (a forest's adjacency).
-std::vector<char> piece_of(const std::vector<std::vector<VertexId>>& adj, VertexId from) {
-  std::vector<char> in(adj.size(), 0);
-  std::vector<VertexId> stack{from};
-  in[from] = 1;
-  while (!stack.empty()) {
-    const VertexId v = stack.back();
-    stack.pop_back();
-    for (VertexId w : adj[v]) {
-      if (!in[w]) in[w] = 1, stack.push_back(w);
+// The vertices reached from `from` over the forest `edges` without passing
+// through a vertex whose `label` is set, each labelled `mark` (a piece of a
+// tree that lost a vertex: O(its size), from the CSR adjacency `start`,
+// `item`).
+std::vector<VertexId> piece_of(const std::vector<std::size_t>& start,
+                               const std::vector<VertexId>& item, VertexId from,
+                               std::vector<int>& label, int mark) {
+  std::vector<VertexId> members{from};
+  label[from] = mark;
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    const VertexId v = members[i];
+    for (std::size_t t = start[v]; t < start[v + 1]; ++t) {
+      const VertexId w = item[t];
+      if (label[w] < 0) label[w] = mark, members.push_back(w);
     }
   }
-  return in;
+  return members;
+}
+
+// Whether candidate pair (a, b) is lighter than `best` (ties by
+// edge_less), skipping loops; best2 is best's squared length.
+void consider_pair(const CfPoints& p, VertexId a, VertexId b, Point pa, Point pb, Edge& best,
+                   double& best2) {
+  const double d2 = squared_distance(pa, pb);
+  if (best.u != kNoVertex && d2 > best2) return;
+  if (detail::cf_loop(p, a, b)) return;
+  const Edge e = make_edge(a, b, distance(pa, pb));
+  if (best.u == kNoVertex || edge_less(e, best)) best = e, best2 = d2;
 }
 
 // The lightest pair with one end in `from` and the other in `to` (ties by
-// edge_less): the edge that joins two pieces again.
-Edge lightest_between(const CfPoints& p, const std::vector<char>& from,
-                      const std::vector<char>& to) {
-  std::vector<VertexId> as, bs;
-  for (VertexId v = 0; v < p.size(); ++v) {
-    if (from[v]) as.push_back(v);
-    if (to[v]) bs.push_back(v);
-  }
+// edge_less): the edge that joins two pieces again. O(|from| · |to|).
+Edge lightest_between(const CfPoints& p, const std::vector<VertexId>& from,
+                      const std::vector<VertexId>& to) {
   Edge best{kNoVertex, kNoVertex, 0.0};
   double best2 = 0.0;
-  for (VertexId a : as) {
+  for (VertexId a : from) {
     const Point pa = p.at(a);
-    for (VertexId b : bs) {
-      const double d2 = squared_distance(pa, p.at(b));
-      if (best.u != kNoVertex && d2 > best2) continue;
-      if (detail::cf_loop(p, a, b)) continue;
-      const Edge e = make_edge(a, b, distance(pa, p.at(b)));
-      if (best.u == kNoVertex || edge_less(e, best)) best = e, best2 = d2;
+    for (VertexId b : to)
+      consider_pair(p, a, b, pa, p.at(b), best, best2);
+  }
+  return best;
+}
+
+// The lightest pair from `from` to a point with no label (of another
+// tree): from each point outwards in x order (g.by_x), stopping on either
+// side once the gap in x alone is longer than the best pair so far.
+Edge lightest_to_rest(const CfPoints& p, const detail::CfLocalGeometry& g,
+                      const std::vector<VertexId>& from, const std::vector<int>& label) {
+  Edge best{kNoVertex, kNoVertex, 0.0};
+  double best2 = 0.0;
+  std::vector<std::size_t> rank(from.size());
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const Point pa = g.at[from[i]];
+    const auto at = std::lower_bound(g.xs.begin(), g.xs.end(), pa.x);
+    const auto mid = static_cast<std::size_t>(at - g.xs.begin());
+    auto far = [&](std::size_t k) {
+      const double dx = g.xs[k] - pa.x;
+      return best.u != kNoVertex && dx * dx > best2;
+    };
+    for (std::size_t k = mid; k < g.xs.size() && !far(k); ++k) {
+      const VertexId b = g.by_x[k];
+      if (label[b] < 0) consider_pair(p, from[i], b, pa, g.at[b], best, best2);
+    }
+    for (std::size_t k = mid; k-- > 0 && !far(k);) {
+      const VertexId b = g.by_x[k];
+      if (label[b] < 0) consider_pair(p, from[i], b, pa, g.at[b], best, best2);
     }
   }
   return best;
@@ -135,28 +172,30 @@ Edge lightest_between(const CfPoints& p, const std::vector<char>& from,
 // lightest pair to a point of another tree when it holds neither depot nor
 // terminal; a join is taken when the group it makes holds at most one
 // depot and one terminal and, if joined to another tree, neither. Returns
-// the joins (one fewer than the pieces when it succeeds).
-std::vector<Edge> rejoin(const CfPoints& p, const std::vector<Edge>& edges,
-                         const std::vector<VertexId>& around) {
+// the joins (one fewer than the pieces when it succeeds). O(the tree's
+// size squared) besides the CSR adjacency, O(N).
+std::vector<Edge> rejoin(const CfPoints& p, const detail::CfLocalGeometry& g,
+                         const std::vector<Edge>& edges, const std::vector<VertexId>& around) {
   const std::size_t m = p.depots.size(), d = around.size(), outside = d;
-  std::vector<std::vector<VertexId>> adj(p.size());
+  std::vector<std::size_t> start(p.size() + 1, 0);
   for (const Edge& e : edges)
-    adj[e.u].push_back(e.v), adj[e.v].push_back(e.u);
-  std::vector<std::vector<char>> piece;
-  std::vector<char> any(p.size(), 0);
+    ++start[e.u + 1], ++start[e.v + 1];
+  for (std::size_t v = 0; v < p.size(); ++v)
+    start[v + 1] += start[v];
+  std::vector<VertexId> item(2 * edges.size());
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (const Edge& e : edges)
+    item[fill[e.u]++] = e.v, item[fill[e.v]++] = e.u;
+  std::vector<int> label(p.size(), -1);
+  std::vector<std::vector<VertexId>> piece;
   std::vector<int> depots(d + 1, 0), terminals(d + 1, 0);
   for (std::size_t i = 0; i < d; ++i) {
-    piece.push_back(piece_of(adj, around[i]));
-    for (VertexId v = 0; v < p.size(); ++v) {
-      if (!piece[i][v]) continue;
-      any[v] = 1;
+    piece.push_back(piece_of(start, item, around[i], label, static_cast<int>(i)));
+    for (VertexId v : piece[i]) {
       depots[i] += v < m ? 1 : 0;
       terminals[i] += (v >= m && v < 2 * m) ? 1 : 0;
     }
   }
-  std::vector<char> rest(p.size());
-  for (VertexId v = 0; v < p.size(); ++v)
-    rest[v] = static_cast<char>(!any[v]);
   struct Join {
     Edge e;
     std::size_t a, b;
@@ -166,7 +205,7 @@ std::vector<Edge> rejoin(const CfPoints& p, const std::vector<Edge>& edges,
     for (std::size_t j = i + 1; j < d; ++j)
       offers.push_back({lightest_between(p, piece[i], piece[j]), i, j});
     if (depots[i] == 0 && terminals[i] == 0)
-      offers.push_back({lightest_between(p, piece[i], rest), i, outside});
+      offers.push_back({lightest_to_rest(p, g, piece[i], label), i, outside});
   }
   std::sort(offers.begin(), offers.end(),
             [](const Join& x, const Join& y) { return edge_less(x.e, y.e); });
@@ -348,14 +387,14 @@ std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points
     return finish(points, std::move(edges), std::move(w1), scale);
   }
   // Its tree falls in pieces, joined again by their lightest pairs.
-  const std::vector<Edge> joins = rejoin(points, edges, around);
+  const detail::CfLocalGeometry geometry(points);
+  const std::vector<Edge> joins = rejoin(points, geometry, edges, around);
   if (joins.size() + 1 != around.size() || joins.size() > kMaxFree) return std::nullopt;
   std::vector<std::size_t> at_joins;
   for (const Edge& e : joins) {
     at_joins.push_back(edges.size());
     edges.push_back(e), w1.push_back(0);
   }
-  const detail::CfLocalGeometry geometry(points);
   if (!certify(points, geometry, edges, w1, at_joins, scale, st.pairs_checked)) {
     return std::nullopt;
   }

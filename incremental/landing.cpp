@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <map>
 
+#include "core/geometry.hpp"
 #include "core/mdmtsp.hpp"
+#include "incremental/legs.hpp"
 
 namespace uavroute {
 
@@ -92,7 +94,9 @@ void LandingForest::update(LandingInstance next, CfStats* stats) {
     // it can affect; anything else (or a step it cannot prove): the repair.
     const std::vector<VertexId> previous = previous_points(instance_, next);
     if (auto f = constrained_forest_local(next.points, forest_, previous, stats)) {
+      const ConstrainedForest old = std::move(forest_);
       forest_ = std::move(*f);
+      note_touched(old, instance_.points.size(), previous);
       ++counts_.local;
     } else if (one_added(instance_, next, previous)) {
       // The repair would keep every edge and hang the destination from its
@@ -113,58 +117,118 @@ bool TreeSignature::operator==(const TreeSignature& o) const {
          pose.heading == o.pose.heading && radius == o.radius;
 }
 
+void LandingForest::note_touched(const ConstrainedForest& old, std::size_t old_size,
+                                 const std::vector<VertexId>& previous) {
+  // Both forests' edges are sorted by edge_less, and a local step keeps the
+  // previous edges with their lengths under a monotone renumbering, so one
+  // merge in the previous numbering pairs the kept edges. An edge left
+  // unpaired on either side has its ends touched: every tree whose edges
+  // changed holds one of them (a tree that lost edges keeps, on its UAV's
+  // side of the first edge it lost, that edge's end). An edge unpaired only
+  // because an order differs costs a walk of its tree, nothing more.
+  std::vector<VertexId> now_of(old_size, kNoVertex);
+  for (VertexId v = 0; v < previous.size(); ++v) {
+    if (previous[v] != kNoVertex) now_of[previous[v]] = v;
+  }
+  touched_.clear();
+  const std::vector<Edge>& before = old.edges;
+  const std::vector<Edge>& after = forest_.edges;
+  std::size_t i = 0, j = 0;
+  while (i < before.size() || j < after.size()) {
+    Edge mapped{kNoVertex, kNoVertex, 0.0};
+    if (j < after.size()) {
+      const VertexId a = previous[after[j].u], b = previous[after[j].v];
+      if (a == kNoVertex || b == kNoVertex) {  // at a new point
+        touched_.push_back(after[j].u), touched_.push_back(after[j].v), ++j;
+        continue;
+      }
+      mapped = make_edge(a, b, after[j].w);
+    }
+    if (j == after.size() || (i < before.size() && edge_less(before[i], mapped))) {
+      for (VertexId v : {before[i].u, before[i].v}) {
+        if (now_of[v] != kNoVertex) touched_.push_back(now_of[v]);
+      }
+      ++i;
+    } else if (i == before.size() || edge_less(mapped, before[i])) {
+      touched_.push_back(after[j].u), touched_.push_back(after[j].v), ++j;
+    } else {
+      ++i, ++j;  // kept
+    }
+  }
+  touched_generation_ = generation_;
+}
+
+std::uint64_t LandingForest::tagged_key(VertexId v) const {
+  const std::size_t m = instance_.depot_keys.size();
+  if (v < m) return instance_.depot_keys[v];
+  if (v < 2 * m) return (std::uint64_t{1} << 62) | instance_.terminal_keys[v - m];
+  return (std::uint64_t{2} << 62) | instance_.destination_keys[v - 2 * m];
+}
+
+std::vector<std::pair<std::uint64_t, std::uint64_t>> LandingForest::tree_edges(
+    const std::vector<VertexId>& members) const {
+  const ForestAdjacency& adj = adjacency();
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> out;
+  for (VertexId a : members) {
+    for (const VertexId* w = adj.begin(a); w != adj.end(a); ++w) {
+      if (a > *w) continue;  // each edge once
+      const std::uint64_t ka = tagged_key(a), kb = tagged_key(*w);
+      out.emplace_back(std::min(ka, kb), std::max(ka, kb));
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::vector<char> LandingForest::stale_routes(const std::vector<const Uav*>& uavs) {
   const std::size_t m = instance_.depot_keys.size();
-  std::vector<char> stale(m, 1);
+  std::vector<char> stale(m, 2);
   if (empty() || uavs.size() != m) {
     flown_.clear();
     return stale;
   }
-  // Keys tagged by kind (depot, site, destination) so that they cannot clash.
-  auto key = [&](VertexId v) -> std::uint64_t {
-    if (v < m) return instance_.depot_keys[v];
-    if (v < 2 * m) return (std::uint64_t{1} << 62) | instance_.terminal_keys[v - m];
-    return (std::uint64_t{2} << 62) | instance_.destination_keys[v - 2 * m];
-  };
   std::vector<TreeSignature> now(m);
-  if (flown_generation_ == generation_ && flown_.size() == m) {
+  const bool known = flown_.size() == m;
+  if (known && flown_generation_ == generation_) {
     // The same forest as last time: the same trees, only poses may differ.
     for (std::size_t d = 0; d < m; ++d)
       now[d].edges = flown_[d].edges;
-  } else {
-    // Each vertex's tree, by its depot.
-    const auto& adj = adjacency();
-    std::vector<std::size_t> tree(adj.size(), m);
-    for (std::size_t d = 0; d < m; ++d) {
-      std::vector<VertexId> stack{d};
-      tree[d] = d;
-      while (!stack.empty()) {
-        const VertexId v = stack.back();
-        stack.pop_back();
-        for (VertexId w : adj[v]) {
-          if (tree[w] == m) tree[w] = d, stack.push_back(w);
-        }
-      }
-    }
-    for (const Edge& e : forest_.edges) {
-      const std::uint64_t a = key(e.u), b = key(e.v);
-      now[tree[e.u]].edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
+  } else if (known && flown_generation_ + 1 == generation_ && touched_generation_ == generation_) {
+    // One local step since: only the trees at the ends of the edges it
+    // changed are walked; the others' edges are as they were.
     for (std::size_t d = 0; d < m; ++d)
-      std::sort(now[d].edges.begin(), now[d].edges.end());
+      now[d].edges = flown_[d].edges;
+    std::vector<char> seen(instance_.points.size(), 0);
+    for (VertexId v : touched_) {
+      if (seen[v]) continue;
+      const std::vector<VertexId> members = landing_tree(adjacency(), v);
+      std::size_t depot = m;
+      for (VertexId w : members) {
+        seen[w] = 1;
+        if (w < m) depot = w;
+      }
+      if (depot < m) now[depot].edges = tree_edges(members);
+    }
+  } else {
+    for (std::size_t d = 0; d < m; ++d)
+      now[d].edges = tree_edges(landing_tree(adjacency(), d));
   }
   for (std::size_t d = 0; d < m; ++d) {
     now[d].site = instance_.terminal_keys[forest_.terminal_of[d]];
     now[d].pose = uavs[d]->pose;
     now[d].radius = uavs[d]->turn_radius;
-    stale[d] = static_cast<char>(flown_.size() != m || !(flown_[d] == now[d]));
+    if (flown_.size() != m) continue;  // 2: nothing known
+    const TreeSignature& was = flown_[d];
+    const bool same_start = was.pose.x == now[d].pose.x && was.pose.y == now[d].pose.y &&
+                            was.pose.heading == now[d].pose.heading && was.radius == now[d].radius;
+    stale[d] = !same_start ? 2 : (was == now[d] ? 0 : 1);
   }
   flown_ = std::move(now);
   flown_generation_ = generation_;
   return stale;
 }
 
-const std::vector<std::vector<VertexId>>& LandingForest::adjacency() const {
+const ForestAdjacency& LandingForest::adjacency() const {
   if (adjacency_generation_ != generation_) {
     adjacency_ = landing_adjacency(instance_.points, forest_);
     adjacency_generation_ = generation_;
@@ -195,35 +259,51 @@ std::vector<Route> landing_routes(const Problem& problem, const ConstrainedFores
   return cf_routes(problem, forest, true);
 }
 
-std::vector<std::vector<VertexId>> landing_adjacency(const CfPoints& points,
-                                                     const ConstrainedForest& forest) {
-  std::vector<std::vector<VertexId>> adj(points.size());
+ForestAdjacency landing_adjacency(const CfPoints& points, const ConstrainedForest& forest) {
+  ForestAdjacency adj;
+  adj.start.assign(points.size() + 1, 0);
   for (const Edge& e : forest.edges)
-    adj[e.u].push_back(e.v), adj[e.v].push_back(e.u);
+    ++adj.start[e.u + 1], ++adj.start[e.v + 1];
+  for (std::size_t v = 0; v < points.size(); ++v)
+    adj.start[v + 1] += adj.start[v];
+  adj.item.resize(2 * forest.edges.size());
+  std::vector<std::size_t> fill(adj.start.begin(), adj.start.end() - 1);
+  for (const Edge& e : forest.edges)
+    adj.item[fill[e.u]++] = e.v, adj.item[fill[e.v]++] = e.u;
   return adj;
 }
 
-Route landing_route(const Uav& uav, const CfPoints& points, const ConstrainedForest& forest,
-                    const std::vector<std::vector<VertexId>>& adjacency, std::size_t depot) {
-  // The tree alone as an instance of one depot: its vertices renumbered in
-  // their order (depot, terminal, destinations ascending), so its edges keep
-  // their order and cf_routes walks the tree exactly as it would in the
-  // whole forest.
-  const std::size_t m = points.depots.size();
-  std::vector<VertexId> members{static_cast<VertexId>(depot)};
-  std::vector<char> seen(points.size(), 0);
-  seen[depot] = 1;
+std::vector<VertexId> landing_tree(const ForestAdjacency& adjacency, VertexId from) {
+  // A forest: each vertex but `from` is reached from exactly one neighbour,
+  // its parent in this walk, and is the only one not to go back to.
+  std::vector<VertexId> members{from}, parent{kNoVertex};
   for (std::size_t i = 0; i < members.size(); ++i) {
-    for (VertexId w : adjacency[members[i]]) {
-      if (!seen[w]) seen[w] = 1, members.push_back(w);
+    const VertexId v = members[i];
+    for (const VertexId* w = adjacency.begin(v); w != adjacency.end(v); ++w) {
+      if (*w != parent[i]) members.push_back(*w), parent.push_back(v);
     }
   }
+  return members;
+}
+
+namespace {
+
+// CF's route of depot `depot` through its tree alone, flown from `uav`
+// (with Dubins legs, or straight ones when only the order is wanted). The
+// tree as an instance of one depot: its vertices renumbered in their order
+// (depot, terminal, destinations ascending), so its edges keep their order
+// and cf_routes walks the tree exactly as it would in the whole forest.
+Route tree_route(const Uav& uav, const CfPoints& points, const ConstrainedForest& forest,
+                 const ForestAdjacency& adjacency, std::size_t depot, bool dubins) {
+  const std::size_t m = points.depots.size();
+  std::vector<VertexId> members = landing_tree(adjacency, static_cast<VertexId>(depot));
   std::sort(members.begin(), members.end());
-  std::map<VertexId, VertexId> local;
+  std::vector<VertexId> local(points.size(), kNoVertex);
   Problem sub;
   sub.uavs.push_back(uav);
   std::vector<std::size_t> dest_of;  // sub destination → instance destination
-  for (VertexId v : members) {
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    const VertexId v = members[i];
     if (v < m) {
       local[v] = 0;
     } else if (v < 2 * m) {
@@ -237,10 +317,10 @@ Route landing_route(const Uav& uav, const CfPoints& points, const ConstrainedFor
   }
   ConstrainedForest tree;
   for (const Edge& e : forest.edges) {
-    if (seen[e.u]) tree.edges.push_back(Edge{local[e.u], local[e.v], e.w});
+    if (local[e.u] != kNoVertex) tree.edges.push_back(Edge{local[e.u], local[e.v], e.w});
   }
   tree.terminal_of = {0};
-  Route r = cf_routes(sub, tree, true).front();
+  Route r = cf_routes(sub, tree, dubins).front();
   for (std::size_t& d : r.sequence)
     d = dest_of[d];
   for (Leg& l : r.legs) {
@@ -249,6 +329,60 @@ Route landing_route(const Uav& uav, const CfPoints& points, const ConstrainedFor
   r.uav = depot;
   r.terminal = forest.terminal_of[depot];
   return r;
+}
+
+}  // namespace
+
+Route landing_route(const Uav& uav, const CfPoints& points, const ConstrainedForest& forest,
+                    const ForestAdjacency& adjacency, std::size_t depot) {
+  return tree_route(uav, points, forest, adjacency, depot, true);
+}
+
+Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
+                    const ForestAdjacency& adjacency, std::size_t depot) {
+  Route r = tree_route(Uav{}, points, forest, adjacency, depot, false);
+  r.legs.clear();
+  r.length = 0.0;
+  return r;
+}
+
+void refly_fallback(MvaRoute& route, std::vector<VertexId> seq, const std::vector<Point>& at,
+                    Point end, const Uav& uav, bool same_start) {
+  const std::size_t n_new = seq.size(), n_old = route.sequence.size();
+  const bool known = route.legs.size() == n_old + 1;
+  std::size_t prefix = 0, suffix = 0;
+  while (known && same_start && prefix < n_new && prefix < n_old &&
+         seq[prefix] == route.sequence[prefix]) {
+    ++prefix;
+  }
+  while (known && suffix + prefix < n_new && suffix + prefix < n_old &&
+         seq[n_new - 1 - suffix] == route.sequence[n_old - 1 - suffix]) {
+    ++suffix;
+  }
+  std::vector<Leg> old = std::move(route.legs);
+  route.legs.assign(old.begin(), old.begin() + static_cast<std::ptrdiff_t>(prefix));
+  auto after = [&](std::size_t i) {  // the pose on arriving at stop i
+    return Pose{at[i].x, at[i].y, route.legs.back().arrival_heading};
+  };
+  Pose pose = prefix == 0 ? uav.pose : after(prefix - 1);
+  for (std::size_t i = prefix; i < n_new; ++i) {
+    route.legs.push_back(fly_free(pose, at[i], uav.turn_radius, seq[i]));
+    // In the common tail new stop i is old stop j; from there on, once the
+    // arrival heading is the old one, every later leg is the old one.
+    if (i + suffix < n_new) continue;
+    const std::size_t j = i + n_old - n_new;
+    if (std::fabs(wrap_pi(route.legs.back().arrival_heading - old[j].arrival_heading)) < 1e-12) {
+      route.legs.insert(route.legs.end(), old.begin() + static_cast<std::ptrdiff_t>(j + 1),
+                        old.begin() + static_cast<std::ptrdiff_t>(n_old));
+      pose = after(n_new - 1);
+      break;
+    }
+  }
+  route.legs.push_back(fly_free(pose, end, uav.turn_radius, kNoVertex));  // the site may be new
+  route.sequence = std::move(seq);
+  route.length = 0.0;
+  for (const Leg& l : route.legs)
+    route.length += l.length;
 }
 
 }  // namespace uavroute

@@ -25,6 +25,7 @@
 #include "core/constrained_forest.hpp"
 #include "core/problem.hpp"
 #include "core/types.hpp"
+#include "incremental/mva_route.hpp"
 
 namespace uavroute {
 
@@ -57,6 +58,15 @@ struct TreeSignature {
   bool operator==(const TreeSignature& o) const;
 };
 
+/// A forest's adjacency, flat (CSR): vertex v's neighbours are
+/// item[start[v] .. start[v + 1]).
+struct ForestAdjacency {
+  std::vector<std::size_t> start;
+  std::vector<VertexId> item;
+  const VertexId* begin(VertexId v) const { return item.data() + start[v]; }
+  const VertexId* end(VertexId v) const { return item.data() + start[v + 1]; }
+};
+
 class LandingForest {
  public:
   /// Brings the forest to `next`: nothing when it is the instance already
@@ -75,11 +85,14 @@ class LandingForest {
   }
   /// Per UAV of the instance (`uavs` in its depot order, at their latest
   /// poses): whether its fallback route must be flown again — its tree,
-  /// site, pose or radius differ from when this was last asked. Records
-  /// the current signatures. O(N) after the forest changed, O(M) else.
+  /// site, pose or radius differ from when this was last asked (1: its
+  /// tree or site only, from the same pose and radius; 2: its pose or
+  /// radius, or nothing known). Records the current signatures. After a local step (the edges that
+  /// changed known, below) only the trees of those edges' ends are walked; after any other change
+  /// every tree is, O(N log N); O(M) when nothing changed.
   std::vector<char> stale_routes(const std::vector<const Uav*>& uavs);
   /// landing_adjacency of the held forest, kept until the forest changes.
-  const std::vector<std::vector<VertexId>>& adjacency() const;
+  const ForestAdjacency& adjacency() const;
   const LandingCounts& counts() const { return counts_; }
 
   const LandingInstance& instance() const { return instance_; }
@@ -99,8 +112,20 @@ class LandingForest {
   // from the forest alone is kept for the generation it was derived at.
   std::uint64_t generation_ = 0;
   mutable std::uint64_t adjacency_generation_ = ~std::uint64_t{0};
-  mutable std::vector<std::vector<VertexId>> adjacency_;
   std::uint64_t flown_generation_ = ~std::uint64_t{0};
+  mutable ForestAdjacency adjacency_;
+  // After a local step: the vertices (this instance's numbering) at the
+  // ends of the edges it added or removed, for the generation it made.
+  std::vector<VertexId> touched_;
+  std::uint64_t touched_generation_ = ~std::uint64_t{0};
+  void note_touched(const ConstrainedForest& old_forest, std::size_t old_size,
+                    const std::vector<VertexId>& previous);
+  // A point's key tagged by its kind (UAV, site, destination), so that
+  // keys of different kinds cannot clash.
+  std::uint64_t tagged_key(VertexId v) const;
+  // The signature edges of the tree of these vertices: their keys, sorted.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> tree_edges(
+      const std::vector<VertexId>& members) const;
 };
 
 /// CF's routes on the forest of `instance`, flown from the UAVs of
@@ -114,9 +139,24 @@ std::vector<Route> landing_routes(const Problem& problem, const ConstrainedFores
 /// at the cost of its tree rather than of the whole forest. `adjacency` is
 /// the forest's (landing_adjacency). Destination indices of the instance.
 Route landing_route(const Uav& uav, const CfPoints& points, const ConstrainedForest& forest,
-                    const std::vector<std::vector<VertexId>>& adjacency, std::size_t depot);
+                    const ForestAdjacency& adjacency, std::size_t depot);
+/// CF's route of depot `depot` as landing_route walks it — its order
+/// (destination indices of the instance) and its terminal — not flown.
+Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
+                    const ForestAdjacency& adjacency, std::size_t depot);
+/// Brings `route`, the UAV's fallback as last flown, to the order `seq`
+/// (stops at `at`, then `end`), flown with free headings from the UAV's
+/// pose as landing_route flies it. When `same_start` (the same pose and
+/// radius as last time) the legs before the first changed stop are kept as
+/// they were (exactly what flying them gives); in the common tail the old
+/// legs are taken back once the route falls into step (the arrival heading
+/// within 1e-12 rad, as MVA's routes are refreshed, incremental/mva_route.hpp).
+/// The last leg, to `end`, is always flown.
+void refly_fallback(MvaRoute& route, std::vector<VertexId> seq, const std::vector<Point>& at,
+                    Point end, const Uav& uav, bool same_start);
 /// Per vertex of the instance, its neighbours in the forest.
-std::vector<std::vector<VertexId>> landing_adjacency(const CfPoints& points,
-                                                     const ConstrainedForest& forest);
+ForestAdjacency landing_adjacency(const CfPoints& points, const ConstrainedForest& forest);
+/// The vertices of the tree holding `from`, `from` first (over `adjacency`).
+std::vector<VertexId> landing_tree(const ForestAdjacency& adjacency, VertexId from);
 
 }  // namespace uavroute

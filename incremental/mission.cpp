@@ -98,6 +98,7 @@ ChangeResult Mission::apply_add_destinations(const std::vector<Destination>& des
     const VertexId v = forest_.insert(d.at, false);
     name_vertex(v, d.id);
     dest_by_id_.emplace(d.id, DestState{d, v});
+    if (landing_) landing_keep(v, &d.at);
     if (capped()) ct_.add(v, d.at);
     collect_touched(owners);
     added.push_back(v);
@@ -118,6 +119,7 @@ void Mission::remove_destination(VertexId v, std::vector<VertexId>& owners,
   if (capped()) ct_.remove(v);
   collect_touched(owners);
   dest_by_id_.erase(id_of_vertex_[v]);
+  if (landing_) landing_keep(v, nullptr);
 }
 
 ChangeResult Mission::apply_remove_destinations(const std::vector<std::string>& ids) {

@@ -146,6 +146,9 @@ class Mission {
   std::size_t free_terminals() const;
   /// The certificate's constrained forest (landing missions; empty otherwise).
   const LandingForest& landing_forest() const { return landing_forest_; }
+  /// The instance the certificate is over, built afresh from the mission's
+  /// state (what the one kept change by change must equal; verify checks).
+  LandingInstance landing_instance_rebuilt() const;
 
   /// Served routes of the given UAVs (all when empty), in UAV insertion
   /// order. Unknown ids are an Error naming the field `uavs[i]`.
@@ -343,6 +346,8 @@ class Mission {
   void landing_refresh(std::vector<std::string>& changed);
   Problem landing_problem() const;
   std::vector<MvaRoute> landing_fallbacks() const;
+  // The destinations by vertex, kept with every add and remove.
+  void landing_keep(VertexId v, const Point* added);
 
   // The cap (mission_cap.cpp).
   bool capped() const { return max_uavs_.has_value(); }
@@ -380,6 +385,12 @@ class Mission {
   std::vector<SiteState> sites_;  // insertion order
   std::uint64_t next_site_serial_ = 0;
   LandingForest landing_forest_;
+  // A landing mission's destinations by vertex (the instance's order), kept
+  // by landing_keep when `landing_kept_`; rebuilt by landing_refresh when
+  // not (at the first refresh, after a restore or a compaction).
+  std::vector<VertexId> landing_keys_;
+  std::vector<Point> landing_points_;
+  bool landing_kept_ = false;
   std::optional<std::size_t> max_uavs_;
   CtForest ct_;  // a capped mission's certificate
 };

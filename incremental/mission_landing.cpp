@@ -131,7 +131,56 @@ std::vector<MvaRoute> Mission::landing_fallbacks() const {
   return out;
 }
 
+LandingInstance Mission::landing_instance_rebuilt() const {
+  LandingInstance inst;
+  for (const std::string& id : uav_order_) {
+    const UavState& u = uav_by_id_.at(id);
+    inst.depot_keys.push_back(u.vertex);
+    inst.points.depots.push_back(u.anchor);
+  }
+  for (const SiteState& s : sites_) {
+    if (!s.in_use) continue;
+    inst.terminal_keys.push_back(s.serial);
+    inst.points.terminals.push_back(s.site.at);
+  }
+  std::vector<std::pair<VertexId, Point>> ds;
+  ds.reserve(dest_by_id_.size());
+  for (const auto& [id, d] : dest_by_id_)
+    ds.emplace_back(d.vertex, d.dest.at);
+  std::sort(ds.begin(), ds.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [v, at] : ds) {
+    inst.destination_keys.push_back(v);
+    inst.points.destinations.push_back(at);
+  }
+  return inst;
+}
+
+void Mission::landing_keep(VertexId v, const Point* added) {
+  // Vertices are never reused and grow, so an added destination nearly
+  // always goes last; either way its place is found by binary search.
+  if (!landing_kept_) return;
+  const auto it = std::lower_bound(landing_keys_.begin(), landing_keys_.end(), v);
+  const auto at = landing_points_.begin() + (it - landing_keys_.begin());
+  if (added != nullptr) {
+    landing_points_.insert(at, *added);
+    landing_keys_.insert(it, v);
+  } else if (it != landing_keys_.end() && *it == v) {
+    landing_points_.erase(at);
+    landing_keys_.erase(it);
+  } else {
+    landing_kept_ = false;  // not kept as it should be: rebuilt at the next refresh
+  }
+}
+
 void Mission::landing_refresh(std::vector<std::string>& changed) {
+  // The instance from the UAVs, the sites in use and the destinations kept
+  // change by change (O(N) to copy, no map walked, nothing sorted).
+  if (!landing_kept_ || landing_keys_.size() != dest_by_id_.size()) {
+    LandingInstance all = landing_instance_rebuilt();
+    landing_keys_ = std::move(all.destination_keys);
+    landing_points_ = std::move(all.points.destinations);
+    landing_kept_ = true;
+  }
   LandingInstance next;
   for (const std::string& id : uav_order_) {
     const UavState& u = uav_by_id_.at(id);
@@ -143,15 +192,8 @@ void Mission::landing_refresh(std::vector<std::string>& changed) {
     next.terminal_keys.push_back(s.serial);
     next.points.terminals.push_back(s.site.at);
   }
-  std::vector<std::pair<VertexId, Point>> ds;
-  ds.reserve(dest_by_id_.size());
-  for (const auto& [id, d] : dest_by_id_)
-    ds.emplace_back(d.vertex, d.dest.at);
-  std::sort(ds.begin(), ds.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& [v, at] : ds) {
-    next.destination_keys.push_back(v);
-    next.points.destinations.push_back(at);
-  }
+  next.destination_keys = landing_keys_;
+  next.points.destinations = landing_points_;
   landing_forest_.update(std::move(next));
   if (landing_forest_.empty()) return;
   // Only the UAVs whose tree, site, pose or radius changed fly their
@@ -183,9 +225,17 @@ void Mission::landing_refresh(std::vector<std::string>& changed) {
   const auto& adjacency = landing_forest_.adjacency();
   for (std::size_t i = 0; i < uav_order_.size(); ++i) {
     if (!stale[i]) continue;
+    // CF's order for its tree, flown again only where it changed.
     UavState& u = uav_by_id_.at(uav_order_[i]);
-    u.mva = as_fallback(landing_route(u.uav, inst.points, landing_forest_.forest(), adjacency, i),
-                        inst);
+    const Route r = landing_order(inst.points, landing_forest_.forest(), adjacency, i);
+    std::vector<VertexId> seq;
+    std::vector<Point> at;
+    for (std::size_t d : r.sequence) {
+      seq.push_back(inst.destination_keys[d]);
+      at.push_back(inst.points.destinations[d]);
+    }
+    refly_fallback(u.mva, std::move(seq), at, inst.points.terminals[*r.terminal], u.uav,
+                   stale[i] == 1);
   }
   if (moved) ++epoch_;  // an optimised plan for the old ends applies no more
 }

@@ -79,18 +79,40 @@ bool Mission::plan_insert(VertexId z, std::vector<std::string>& changed, std::ui
   std::uint32_t best_slot = kNoSlot;
   Insertion best;
   double best_score = std::numeric_limits<double>::infinity();
+  // The gaps are tried by a lower bound on their score (straight legs:
+  // RouteFlyer::insertion_bound; the objective's delta grows with the
+  // route's length), and once a gap's bound exceeds the best score found no
+  // later one can beat it. The choice is the scan's in (slot, gap) order —
+  // the least score, ties to the first — whatever the order tried.
+  std::uint32_t best_gap_slot = kNoSlot;
+  std::size_t best_gap = 0;
+  std::vector<std::pair<double, std::size_t>> by_bound;
   const auto search = [&] {
     std::sort(gaps.begin(), gaps.end());
     gaps.erase(std::unique(gaps.begin(), gaps.end()), gaps.end());
-    for (const auto& [slot, gap] : gaps) {
+    by_bound.clear();
+    for (std::size_t i = 0; i < gaps.size(); ++i) {
+      const auto [slot, gap] = gaps[i];
       if (only != nullptr && (*only)[slot] == 0) continue;
       const UavState& u = uav_in_slot(slot);
       if (ranged() && range_short(u)) continue;
       if (!can_open && u.plan.stops.empty()) continue;
+      const Length bound = flyer(u).insertion_bound(u.plan, gap, z);
+      by_bound.emplace_back(objective.delta(slot, u.plan.length + bound), i);
+    }
+    std::sort(by_bound.begin(), by_bound.end());
+    for (const auto& [bound, i] : by_bound) {
+      if (bound > best_score) break;  // every later gap's score is above its bound
+      const auto [slot, gap] = gaps[i];
+      const UavState& u = uav_in_slot(slot);
       const Insertion at = flyer(u).insertion(u.plan, gap, z);
       if (!fits(u, u.plan.length + at.delta)) continue;
       const double score = objective.delta(slot, u.plan.length + at.delta);
-      if (score < best_score) best = at, best_slot = slot, best_score = score;  // ties: the first
+      const bool first = std::pair(slot, gap) < std::pair(best_gap_slot, best_gap);
+      if (score < best_score || (best_slot != kNoSlot && score == best_score && first)) {
+        best = at, best_slot = slot, best_score = score;
+        best_gap_slot = slot, best_gap = gap;
+      }
     }
   };
   search();

@@ -136,7 +136,8 @@ void Mission::compact_if_sparse() {
   for (const auto& [id, d] : dest_by_id_)
     ids.push_back(d.vertex);
   const Renumbering fresh(ids);
-  ++compactions_;  // plans made for the old numbering apply no more
+  landing_kept_ = false;  // the next refresh rebuilds it in the new numbering
+  ++compactions_;         // plans made for the old numbering apply no more
   std::vector<IncrementalForest::VertexSpec> specs;
   std::vector<std::string> names(fresh.size() + 1);
   for (auto& [id, u] : uav_by_id_) {

@@ -57,6 +57,10 @@ void Mission::verify_landing(VerifyReport& r, std::vector<MvaRoute>& fallbacks) 
   r.rebuilt_weight = again.weight;
   r.weight_match = mine.units == again.units;
   r.certificate_ok = check_constrained_forest(landing_forest_.instance().points, mine).ok;
+  if (!(landing_forest_.instance() == landing_instance_rebuilt())) {
+    r.weight_match = false;  // the instance kept change by change is not the state's
+    r.detail += "landing instance differs from the mission's state; ";
+  }
   fallbacks = landing_fallbacks();
 }
 

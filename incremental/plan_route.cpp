@@ -83,6 +83,15 @@ Insertion RouteFlyer::insertion(const PlanRoute& r, std::size_t gap, VertexId z)
   return best;
 }
 
+Length RouteFlyer::insertion_bound(const PlanRoute& r, std::size_t gap, VertexId z) const {
+  const Point from = departure(r, gap).point();
+  const Point zp = forest_.position(z);
+  const Point next =
+      gap < r.stops.size() ? forest_.position(r.stops[gap]) : uav_.home_pose().point();
+  const Length straight = distance(from, zp) + distance(zp, next);
+  return straight * (1.0 - 1e-9) - 1e-9 - r.legs[gap].length;
+}
+
 void RouteFlyer::insert(PlanRoute& r, VertexId z, const Insertion& at) const {
   r.stops.insert(r.stops.begin() + static_cast<std::ptrdiff_t>(at.gap), z);
   r.legs[at.gap] = at.out;

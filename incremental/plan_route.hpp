@@ -46,6 +46,11 @@ class RouteFlyer {
   void fly(PlanRoute& r, const std::vector<Angle>& headings = {}) const;
   /// The cheapest way to put destination z into gap g.
   Insertion insertion(const PlanRoute& r, std::size_t gap, VertexId z) const;
+  /// A lower bound on insertion(r, gap, z).delta, in O(1): a Dubins leg is
+  /// no shorter than the straight segment between its ends, so the legs into
+  /// and out of z cost at least the two distances (less a relative 1e-9, for
+  /// rounding), minus the leg they replace.
+  Length insertion_bound(const PlanRoute& r, std::size_t gap, VertexId z) const;
   void insert(PlanRoute& r, VertexId z, const Insertion& at) const;
   /// Takes out the stop at `index`, re-flying the leg that bridges the gap.
   void remove(PlanRoute& r, std::size_t index) const;

@@ -6,11 +6,14 @@
 // destinations between others, verified after each change.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <random>
 
 #include "core/constrained_forest.hpp"
+#include "incremental/legs.hpp"
 #include "incremental/mission.hpp"
 
 using namespace uavroute;
@@ -217,5 +220,126 @@ TEST_CASE("landing_route: one tree flown alone is its route in the whole forest"
     REQUIRE(one.legs.size() == all[d].legs.size());
     for (std::size_t i = 0; i < one.legs.size(); ++i)
       CHECK(one.legs[i].to == all[d].legs[i].to);
+  }
+}
+
+TEST_CASE("landing mission: the instance kept change by change is the one rebuilt from the state",
+          "[landing]") {
+  // A long stream on a small mission — destinations added, cancelled and
+  // visited, UAVs re-anchored, sites added and removed, a restart — so that
+  // the vertices are also renumbered (a compaction): after every change the
+  // certificate's instance equals the one built afresh from the mission.
+  Mission::Options options;
+  options.landing_anchor_slack = 0.0;
+  Mission m(options);
+  CreateMission c;
+  std::mt19937 rng(33);
+  std::uniform_real_distribution<double> coord(0.0, 1000.0);
+  for (int i = 0; i < 3; ++i) {
+    Uav u;
+    u.id = "u" + std::to_string(i);
+    u.pose = {coord(rng), coord(rng), 0.0};
+    u.turn_radius = 15.0;
+    c.uavs.push_back(u);
+    c.terminals.push_back({"t" + std::to_string(i), {coord(rng), coord(rng)}});
+  }
+  c.terminals.push_back({"spare", {500.0, 500.0}});
+  for (int i = 0; i < 30; ++i)
+    c.destinations.push_back({"d" + std::to_string(i), {coord(rng), coord(rng)}});
+  m.apply(c);
+  std::uint64_t layout = m.plan_job().layout;
+  bool renumbered = false;
+  int next = 0;
+  for (int step = 0; step < 6000; ++step) {
+    const std::vector<MissionRoute> routes = m.routes();
+    const MissionRoute& r = routes[rng() % routes.size()];
+    const int kind = static_cast<int>(rng() % 10);
+    if (kind <= 3 || m.destination_count() < 10) {
+      m.add_destinations({{"n" + std::to_string(next++), {coord(rng), coord(rng)}}});
+    } else if (kind <= 7 && !r.sequence.empty()) {
+      m.remove_destinations({r.sequence[rng() % r.sequence.size()]});
+    } else if (kind == 8) {
+      std::vector<std::string> visited;
+      if (!r.sequence.empty()) visited.push_back(r.sequence.front());
+      m.update_uav(r.uav, {coord(rng), coord(rng), 0.5}, visited);
+    } else if (m.free_terminals() > 0) {
+      m.remove_terminals({r.end});
+      m.add_terminals({{"s" + std::to_string(next++), {coord(rng), coord(rng)}}});
+    }
+    if (step == 3000) m = Mission::restore(m.snapshot(), options);
+    renumbered = renumbered || m.plan_job().layout > layout;
+    layout = m.plan_job().layout;
+    INFO("step " << step);
+    REQUIRE(m.landing_forest().instance() == m.landing_instance_rebuilt());
+    if (step % 500 == 499) {
+      const VerifyReport v = m.verify();
+      INFO(v.detail);
+      REQUIRE(v.ok);
+    }
+  }
+  CHECK(renumbered);  // the vertices were renumbered on the way
+}
+
+TEST_CASE("refly_fallback: a changed order flown again is the order flown afresh", "[landing]") {
+  // Routes of 40 stops changed the ways a tree changes (a stop added,
+  // removed, two swapped), re-flown from the old legs with the same start
+  // and from another pose: the same stops and legs as flying the new order
+  // from scratch (the legs kept before the change exactly, those taken back
+  // in the tail to the 1e-12 rad at which they are).
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> coord(0.0, 2000.0);
+  std::vector<Point> where;
+  for (int i = 0; i < 80; ++i)
+    where.push_back({coord(rng), coord(rng)});
+  Uav u;
+  u.pose = {100.0, 100.0, 0.4};
+  u.turn_radius = 30.0;
+  const Point end{1500.0, 300.0};
+  auto points = [&](const std::vector<VertexId>& seq) {
+    std::vector<Point> at;
+    for (VertexId v : seq)
+      at.push_back(where[v]);
+    return at;
+  };
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<VertexId> seq(80);
+    std::iota(seq.begin(), seq.end(), VertexId{0});
+    std::shuffle(seq.begin(), seq.end(), rng);
+    seq.resize(40);
+    MvaRoute before;
+    refly_fallback(before, seq, points(seq), end, u, false);
+    std::vector<VertexId> next = seq;
+    const std::size_t i = rng() % next.size();
+    if (trial % 3 == 0) {
+      next.insert(next.begin() + static_cast<std::ptrdiff_t>(i), VertexId{40 + rng() % 40});
+    } else if (trial % 3 == 1) {
+      next.erase(next.begin() + static_cast<std::ptrdiff_t>(i));
+    } else {
+      std::swap(next[i], next[(i + 7) % next.size()]);
+    }
+    MvaRoute fresh;
+    refly_fallback(fresh, next, points(next), end, u, false);
+    for (bool same_start : {true, false}) {
+      Uav from = u;
+      if (!same_start) from.pose.heading += 0.5;
+      MvaRoute again = before, scratch;
+      refly_fallback(again, next, points(next), end, from, same_start);
+      refly_fallback(scratch, next, points(next), end, from, false);
+      INFO("trial " << trial << " same start " << same_start);
+      REQUIRE(again.sequence == next);
+      REQUIRE(again.legs.size() == scratch.legs.size());
+      for (std::size_t k = 0; k < again.legs.size(); ++k) {
+        CHECK(again.legs[k].to == scratch.legs[k].to);
+        CHECK(again.legs[k].length == Approx(scratch.legs[k].length).margin(1e-9));
+      }
+      CHECK(again.length == Approx(scratch.length).epsilon(1e-12));
+    }
+    // Flown from scratch with no old legs, it is every leg flown in turn.
+    Pose pose = u.pose;
+    Length total = 0.0;
+    for (VertexId v : next)
+      total += fly_free(pose, where[v], u.turn_radius, v).length;
+    total += fly_free(pose, end, u.turn_radius, kNoVertex).length;
+    CHECK(fresh.length == total);
   }
 }

@@ -79,6 +79,33 @@ TEST_CASE("plan: an insertion's delta is the route's real length change", "[incr
   }
 }
 
+TEST_CASE("plan: an insertion's straight bound is below its delta at every gap",
+          "[incremental][plan]") {
+  // What the cheapest insertion prunes by: no gap can cost less than its
+  // bound, whatever the route's headings (flown free, then at random ones).
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> h(-kPi, kPi);
+  for (double radius : {0.0, 5.0, 40.0}) {
+    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+      Fixture f(seed, radius, 6);
+      const RouteFlyer flyer(f.forest, f.uav);
+      std::vector<Angle> random(f.route.stops.size());
+      for (Angle& a : random)
+        a = h(rng);
+      PlanRoute turned = f.route;
+      flyer.fly(turned, random);
+      const VertexId z = f.forest.insert(
+          {41.0 * static_cast<double>(seed % 9), 13.0 * static_cast<double>(seed % 4)}, false);
+      for (const PlanRoute* r : {&f.route, &turned}) {
+        for (std::size_t g = 0; g <= r->stops.size(); ++g) {
+          INFO("r " << radius << " seed " << seed << " gap " << g);
+          CHECK(flyer.insertion_bound(*r, g, z) <= flyer.insertion(*r, g, z).delta);
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("plan: a removal's gain is the route's real length change", "[incremental][plan]") {
   for (double radius : {0.0, 8.0}) {
     for (std::uint64_t seed = 1; seed <= 30; ++seed) {
