@@ -130,10 +130,15 @@ void CtForest::update(const std::vector<Point>& uavs, std::size_t max_uavs) {
     all_root_costs(uavs);  // a UAV came or went: every index shifts
     ++stats_.partial_costs;
   }
+  try {
+    solve(uavs.size(), max_uavs);
+  } catch (...) {
+    tree_dirty_ = true;  // nothing cached: the next update starts afresh
+    throw;
+  }
   tree_dirty_ = false;
   uavs_ = uavs;
   cap_ = max_uavs;
-  solve(uavs.size(), max_uavs);
 }
 
 void CtForest::read_tree() {

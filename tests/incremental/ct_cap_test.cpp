@@ -86,3 +86,32 @@ TEST_CASE("CtForest: the bulk build equals n insertions in key order", "[cap][or
     }
   }
 }
+
+TEST_CASE("CtForest: a cap change meets a tree from scratch, and a failed update caches nothing",
+          "[cap][oracle]") {
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> xy(0.0, 3000.0);
+  std::vector<std::pair<VertexId, Point>> dests;
+  for (VertexId k = 1; k <= 80; ++k)
+    dests.emplace_back(k, Point{xy(rng), xy(rng)});
+  const std::vector<Point> uavs{{0, 0}, {3000, 0}, {1500, 3000}, {1500, 1500}, {0, 3000}};
+  CtForest live = CtForest::build(dests);
+  for (const std::size_t p : {5, 1, 3, 2, 4, 1}) {
+    INFO("p " << p);
+    live.update(uavs, p);  // only the cap changed since the last update
+    CtForest fresh = CtForest::build(dests);
+    fresh.update(uavs, p);
+    REQUIRE(live.weight() == fresh.weight());
+    for (std::size_t u = 0; u < uavs.size(); ++u)
+      REQUIRE(live.order(u) == fresh.order(u));
+  }
+  // No UAV may fly: CT's tree cannot exist. The same call again must fail
+  // again (not be skipped as unchanged), and a good cap then gives the tree.
+  REQUIRE_THROWS(live.update(uavs, 0));
+  REQUIRE_THROWS(live.update(uavs, 0));
+  live.update(uavs, 2);
+  CtForest fresh = CtForest::build(dests);
+  fresh.update(uavs, 2);
+  REQUIRE(live.weight() == fresh.weight());
+  REQUIRE(live.weight() > 0.0);
+}
