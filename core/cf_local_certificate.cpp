@@ -16,6 +16,7 @@
 // nodes of its constraint graph.
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <limits>
 #include <numeric>
 
@@ -110,16 +111,18 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) : mats(cf_matroids(p)) {
   at.resize(nv);
   for (VertexId v = 0; v < nv; ++v)
     at[v] = p.at(v);
-  // By x: counted into nv buckets of equal width, then an insertion sort of
-  // what is left out of order (O(N) for points of bounded density, the
-  // case of a mission; still exact for any other).
+  // By x (ties by vertex): counted into nv buckets of equal width, then
+  // each bucket sorted (O(N) for points of bounded density, the case of a
+  // mission; O(N log N) when most points share a few buckets, e.g. a
+  // survey line with one point far to its side).
   by_x.resize(nv);
   double lo = 0.0, hi = 0.0;
   for (VertexId v = 0; v < nv; ++v) {
     lo = v == 0 ? at[v].x : std::min(lo, at[v].x);
     hi = v == 0 ? at[v].x : std::max(hi, at[v].x);
   }
-  const double width = hi > lo ? (hi - lo) / static_cast<double>(nv) : 1.0;
+  double width = (hi - lo) / static_cast<double>(nv);
+  if (!(width > 0.0) || !std::isfinite(width)) width = 1.0;  // one x, or a subnormal spread
   auto bucket = [&](VertexId v) {
     return std::min(nv - 1, static_cast<std::size_t>((at[v].x - lo) / width));
   };
@@ -128,14 +131,17 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) : mats(cf_matroids(p)) {
     ++start[bucket(v) + 1];
   for (std::size_t b = 0; b < nv; ++b)
     start[b + 1] += start[b];
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
   for (VertexId v = 0; v < nv; ++v)
-    by_x[start[bucket(v)]++] = v;
-  for (std::size_t i = 1; i < nv; ++i) {
-    const VertexId v = by_x[i];
-    std::size_t j = i;
-    for (; j > 0 && at[by_x[j - 1]].x > at[v].x; --j)
-      by_x[j] = by_x[j - 1];
-    by_x[j] = v;
+    by_x[next[bucket(v)]++] = v;
+  const auto by_x_then_vertex = [&](VertexId a, VertexId b) {
+    return at[a].x < at[b].x || (at[a].x == at[b].x && a < b);
+  };
+  for (std::size_t b = 0; b < nv; ++b) {
+    if (start[b + 1] - start[b] > 1) {
+      std::sort(by_x.begin() + static_cast<std::ptrdiff_t>(start[b]),
+                by_x.begin() + static_cast<std::ptrdiff_t>(start[b + 1]), by_x_then_vertex);
+    }
   }
   xs.resize(nv);
   for (std::size_t i = 0; i < nv; ++i)

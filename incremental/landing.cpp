@@ -182,7 +182,7 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> LandingForest::tree_edges(
 
 std::vector<char> LandingForest::stale_routes(const std::vector<const Uav*>& uavs) {
   const std::size_t m = instance_.depot_keys.size();
-  std::vector<char> stale(m, 2);
+  std::vector<char> stale(m, 3);
   if (empty() || uavs.size() != m) {
     flown_.clear();
     return stale;
@@ -217,11 +217,11 @@ std::vector<char> LandingForest::stale_routes(const std::vector<const Uav*>& uav
     now[d].site = instance_.terminal_keys[forest_.terminal_of[d]];
     now[d].pose = uavs[d]->pose;
     now[d].radius = uavs[d]->turn_radius;
-    if (flown_.size() != m) continue;  // 2: nothing known
+    if (flown_.size() != m) continue;  // 3: nothing known
     const TreeSignature& was = flown_[d];
     const bool same_start = was.pose.x == now[d].pose.x && was.pose.y == now[d].pose.y &&
                             was.pose.heading == now[d].pose.heading && was.radius == now[d].radius;
-    stale[d] = !same_start ? 2 : (was == now[d] ? 0 : 1);
+    stale[d] = was.radius != now[d].radius ? 3 : !same_start ? 2 : (was == now[d] ? 0 : 1);
   }
   flown_ = std::move(now);
   flown_generation_ = generation_;
@@ -347,7 +347,7 @@ Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
 }
 
 void refly_fallback(MvaRoute& route, std::vector<VertexId> seq, const std::vector<Point>& at,
-                    Point end, const Uav& uav, bool same_start) {
+                    Point end, const Uav& uav, bool same_start, bool same_radius) {
   const std::size_t n_new = seq.size(), n_old = route.sequence.size();
   const bool known = route.legs.size() == n_old + 1;
   std::size_t prefix = 0, suffix = 0;
@@ -355,7 +355,7 @@ void refly_fallback(MvaRoute& route, std::vector<VertexId> seq, const std::vecto
          seq[prefix] == route.sequence[prefix]) {
     ++prefix;
   }
-  while (known && suffix + prefix < n_new && suffix + prefix < n_old &&
+  while (known && same_radius && suffix + prefix < n_new && suffix + prefix < n_old &&
          seq[n_new - 1 - suffix] == route.sequence[n_old - 1 - suffix]) {
     ++suffix;
   }

@@ -86,8 +86,9 @@ class LandingForest {
   /// Per UAV of the instance (`uavs` in its depot order, at their latest
   /// poses): whether its fallback route must be flown again — its tree,
   /// site, pose or radius differ from when this was last asked (1: its
-  /// tree or site only, from the same pose and radius; 2: its pose or
-  /// radius, or nothing known). Records the current signatures. After a local step (the edges that
+  /// tree or site only, from the same pose and radius; 2: its pose, with
+  /// the same radius; 3: its radius, or nothing known). Records the
+  /// current signatures. After a local step (the edges that
   /// changed known, below) only the trees of those edges' ends are walked; after any other change
   /// every tree is, O(N log N); O(M) when nothing changed.
   std::vector<char> stale_routes(const std::vector<const Uav*>& uavs);
@@ -148,12 +149,13 @@ Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
 /// (stops at `at`, then `end`), flown with free headings from the UAV's
 /// pose as landing_route flies it. When `same_start` (the same pose and
 /// radius as last time) the legs before the first changed stop are kept as
-/// they were (exactly what flying them gives); in the common tail the old
-/// legs are taken back once the route falls into step (the arrival heading
-/// within 1e-12 rad, as MVA's routes are refreshed, incremental/mva_route.hpp).
+/// they were (exactly what flying them gives); when `same_radius`, in the
+/// common tail the old legs are taken back once the route falls into step
+/// (the arrival heading within 1e-12 rad, as MVA's routes are refreshed,
+/// incremental/mva_route.hpp); legs of another radius are never kept.
 /// The last leg, to `end`, is always flown.
 void refly_fallback(MvaRoute& route, std::vector<VertexId> seq, const std::vector<Point>& at,
-                    Point end, const Uav& uav, bool same_start);
+                    Point end, const Uav& uav, bool same_start, bool same_radius);
 /// Per vertex of the instance, its neighbours in the forest.
 ForestAdjacency landing_adjacency(const CfPoints& points, const ConstrainedForest& forest);
 /// The vertices of the tree holding `from`, `from` first (over `adjacency`).

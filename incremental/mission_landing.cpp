@@ -235,7 +235,7 @@ void Mission::landing_refresh(std::vector<std::string>& changed) {
       at.push_back(inst.points.destinations[d]);
     }
     refly_fallback(u.mva, std::move(seq), at, inst.points.terminals[*r.terminal], u.uav,
-                   stale[i] == 1);
+                   stale[i] == 1, stale[i] <= 2);
   }
   if (moved) ++epoch_;  // an optimised plan for the old ends applies no more
 }

@@ -89,7 +89,12 @@ Length RouteFlyer::insertion_bound(const PlanRoute& r, std::size_t gap, VertexId
   const Point next =
       gap < r.stops.size() ? forest_.position(r.stops[gap]) : uav_.home_pose().point();
   const Length straight = distance(from, zp) + distance(zp, next);
-  return straight * (1.0 - 1e-9) - 1e-9 - r.legs[gap].length;
+  // A leg to a point within 1e-12·(r + |x| + |y|) of its start is flown as
+  // no leg (dubins_to_point), and the turning circles' centres round at
+  // that scale: each of the two legs gives ten times that away.
+  auto scale = [&](Point p) { return uav_.turn_radius + std::fabs(p.x) + std::fabs(p.y); };
+  const Length slack = 1e-11 * (scale(from) + scale(zp));
+  return straight * (1.0 - 1e-9) - 1e-9 - slack - r.legs[gap].length;
 }
 
 void RouteFlyer::insert(PlanRoute& r, VertexId z, const Insertion& at) const {

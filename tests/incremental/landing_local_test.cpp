@@ -307,7 +307,7 @@ TEST_CASE("refly_fallback: a changed order flown again is the order flown afresh
     std::shuffle(seq.begin(), seq.end(), rng);
     seq.resize(40);
     MvaRoute before;
-    refly_fallback(before, seq, points(seq), end, u, false);
+    refly_fallback(before, seq, points(seq), end, u, false, false);
     std::vector<VertexId> next = seq;
     const std::size_t i = rng() % next.size();
     if (trial % 3 == 0) {
@@ -318,14 +318,18 @@ TEST_CASE("refly_fallback: a changed order flown again is the order flown afresh
       std::swap(next[i], next[(i + 7) % next.size()]);
     }
     MvaRoute fresh;
-    refly_fallback(fresh, next, points(next), end, u, false);
-    for (bool same_start : {true, false}) {
+    refly_fallback(fresh, next, points(next), end, u, false, false);
+    // 0: the same start; 1: another pose, the same radius; 2: another
+    // radius (no old leg may be kept: each was flown with the old one).
+    for (int start : {0, 1, 2}) {
+      const bool same_start = start == 0, same_radius = start < 2;
       Uav from = u;
-      if (!same_start) from.pose.heading += 0.5;
+      if (start == 1) from.pose.heading += 0.5;
+      if (start == 2) from.turn_radius = 300.0;
       MvaRoute again = before, scratch;
-      refly_fallback(again, next, points(next), end, from, same_start);
-      refly_fallback(scratch, next, points(next), end, from, false);
-      INFO("trial " << trial << " same start " << same_start);
+      refly_fallback(again, next, points(next), end, from, same_start, same_radius);
+      refly_fallback(scratch, next, points(next), end, from, false, false);
+      INFO("trial " << trial << " start " << start);
       REQUIRE(again.sequence == next);
       REQUIRE(again.legs.size() == scratch.legs.size());
       for (std::size_t k = 0; k < again.legs.size(); ++k) {
@@ -342,4 +346,25 @@ TEST_CASE("refly_fallback: a changed order flown again is the order flown afresh
     total += fly_free(pose, end, u.turn_radius, kNoVertex).length;
     CHECK(fresh.length == total);
   }
+}
+
+TEST_CASE("refly_fallback: legs flown with another turn radius are never taken back", "[landing]") {
+  // The first leg is straight ahead whatever the radius, so its arrival
+  // heading is the old one; the tail's old legs were flown with radius 10.
+  const std::vector<VertexId> seq{0, 1, 2};
+  const std::vector<Point> at{{1000.0, 0.0}, {1000.0, 1000.0}, {0.0, 1000.0}};
+  const Point end{0.0, 2000.0};
+  Uav u;
+  u.pose = {0.0, 0.0, 0.0};
+  u.turn_radius = 10.0;
+  MvaRoute route;
+  refly_fallback(route, seq, at, end, u, false, false);
+  u.turn_radius = 300.0;
+  MvaRoute scratch;
+  refly_fallback(scratch, seq, at, end, u, false, false);
+  refly_fallback(route, seq, at, end, u, false, false);
+  REQUIRE(route.legs.size() == scratch.legs.size());
+  for (std::size_t k = 0; k < route.legs.size(); ++k)
+    CHECK(route.legs[k].length == Approx(scratch.legs[k].length).margin(1e-9));
+  CHECK(route.length == Approx(scratch.length).epsilon(1e-12));
 }

@@ -106,6 +106,36 @@ TEST_CASE("plan: an insertion's straight bound is below its delta at every gap",
   }
 }
 
+TEST_CASE("plan: the straight bound holds at the coordinate limit and for near duplicates",
+          "[incremental][plan]") {
+  // Near 1e7 m a Dubins leg to a point within ~1e-12 of the coordinates of
+  // its start is flown as no leg at all, and the turning circles' centres
+  // round at that scale: the bound must give that much away.
+  const double far = 1e7;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> jitter(-3e-5, 3e-5);
+  for (double radius : {0.0, 15.0, 300.0}) {
+    for (int trial = 0; trial < 40; ++trial) {
+      IncrementalForest forest;
+      Uav uav{"u", {far - 200.0, far, 0.0}, radius, 0.0, Pose{far - 200.0, far, 0.0}};
+      forest.insert(uav.pose.point(), true);
+      PlanRoute route;
+      route.stops = {forest.insert({far - 100.0, far}, false), forest.insert({far, far}, false)};
+      const RouteFlyer flyer(forest, uav);
+      flyer.fly(route, {0.0, 0.0});
+      // Next to a stop (the first trial exactly 1e-5 m after the first).
+      const Point near = trial % 2 == 0 ? Point{far - 100.0, far} : Point{far, far};
+      const Point z_at = trial == 0 ? Point{far - 100.0 + 1e-5, far}
+                                    : Point{near.x + jitter(rng), near.y + jitter(rng)};
+      const VertexId z = forest.insert(z_at, false);
+      for (std::size_t g = 0; g <= route.stops.size(); ++g) {
+        INFO("r " << radius << " trial " << trial << " gap " << g);
+        CHECK(flyer.insertion_bound(route, g, z) <= flyer.insertion(route, g, z).delta);
+      }
+    }
+  }
+}
+
 TEST_CASE("plan: a removal's gain is the route's real length change", "[incremental][plan]") {
   for (double radius : {0.0, 8.0}) {
     for (std::uint64_t seed = 1; seed <= 30; ++seed) {
