@@ -138,7 +138,7 @@ class Checker {
       for (std::size_t i = 0; i < j.at("features").size(); ++i) {
         const json& f = j.at("features")[i];
         const std::string w = where + ".features[" + std::to_string(i) + "]";
-        if (!f.is_object() || f.value("type", "") != "Feature") say(w, "not a Feature");
+        if (!f.is_object() || peek_string(f, "type") != "Feature") say(w, "not a Feature");
         any(f, w, depth + 1);
       }
     } else if (type == "Feature") {

@@ -90,14 +90,14 @@ void check_item(const json& item, std::size_t i, std::vector<std::string>& probl
     problems.push_back(w + ": not an object");
     return;
   }
-  if (item.value("type", "") != "SimpleItem") return;  // complex items have their own keys
+  if (peek_string(item, "type") != "SimpleItem") return;  // complex items have their own keys
   if (!item.contains("autoContinue") || !item.at("autoContinue").is_boolean())
     problems.push_back(w + ": autoContinue (boolean)");
   for (const char* key : {"command", "frame"}) {
     if (!item.contains(key) || !item.at(key).is_number_integer())
       problems.push_back(w + ": " + key + " (integer)");
   }
-  if (item.value("doJumpId", -1) != static_cast<long long>(i + 1))
+  if (peek_integer(item, "doJumpId", -1) != static_cast<long long>(i + 1))
     problems.push_back(w + ": doJumpId counts from 1");
   if (!item.contains("params") || !item.at("params").is_array() || item.at("params").size() != 7) {
     problems.push_back(w + ": seven params");
@@ -106,7 +106,7 @@ void check_item(const json& item, std::size_t i, std::vector<std::string>& probl
   for (const json& p : item.at("params")) {
     if (!p.is_number() && !p.is_null()) problems.push_back(w + ": params are numbers or null");
   }
-  if (item.value("frame", 0) == kFrameGlobalRelativeAlt)
+  if (peek_integer(item, "frame", 0) == kFrameGlobalRelativeAlt)
     check_position(item.at("params")[4], item.at("params")[5], w, problems);
 }
 
@@ -176,7 +176,7 @@ std::vector<GeoPoint> waypoints_from_plan(const json& plan) {
     const json& item = items[i];
     if (!item.is_object()) bad_field(w, "expected an object");
     // Complex items (surveys, corridor scans) have no single waypoint.
-    if (item.value("type", "") != "SimpleItem") continue;
+    if (peek_string(item, "type") != "SimpleItem") continue;
     if (read_integer(item, w, "command", 0, 65535) != kNavWaypoint) continue;
     const json& params = read_array(item, w, "params", true);
     if (params.size() != 7 || !params[4].is_number() || !params[5].is_number()) {
@@ -207,11 +207,11 @@ std::vector<std::string> plan_problems(const json& plan) {
     return true;
   };
   if (!plan.is_object()) return {"not a JSON object"};
-  if (plan.value("fileType", "") != "Plan") problems.push_back("fileType: must be \"Plan\"");
-  if (plan.value("version", 0) != 1) problems.push_back("version: must be 1");
+  if (peek_string(plan, "fileType") != "Plan") problems.push_back("fileType: must be \"Plan\"");
+  if (peek_integer(plan, "version", 0) != 1) problems.push_back("version: must be 1");
   if (!need(plan, "mission", "object")) return problems;
   const json& m = plan.at("mission");
-  if (m.value("version", 0) != 2) problems.push_back("mission.version: must be 2");
+  if (peek_integer(m, "version", 0) != 2) problems.push_back("mission.version: must be 2");
   for (const char* key : {"firmwareType", "vehicleType"}) {
     if (need(m, key, "integer") && !m.at(key).is_number_integer())
       problems.push_back(std::string("mission.") + key + ": an integer");

@@ -38,6 +38,16 @@ const json* member(const json& j, const char* key) {
 
 }  // namespace
 
+std::string peek_string(const json& j, const char* key) {
+  const json* v = member(j, key);
+  return v && v->is_string() ? v->get<std::string>() : std::string();
+}
+
+long long peek_integer(const json& j, const char* key, long long otherwise) {
+  const json* v = member(j, key);
+  return v && v->is_number_integer() ? v->get<long long>() : otherwise;
+}
+
 double read_number(const json& j, const std::string& where, const char* key,
                    std::optional<double> fallback) {
   const std::string field = field_path(where, key);

@@ -46,4 +46,11 @@ Pose read_pose(const json& j, const std::string& where, bool heading_required);
 /// The object at `key`; "missing" when absent.
 const json& read_object(const json& j, const std::string& where, const char* key);
 
+/// For checkers that report rather than refuse: j's member `key` when j is
+/// an object and the member a string (an integer), else "" (`otherwise`).
+/// They never throw, unlike json::value, which throws when j is not an
+/// object or the member has another type.
+std::string peek_string(const json& j, const char* key);
+long long peek_integer(const json& j, const char* key, long long otherwise);
+
 }  // namespace uavroute::protocol

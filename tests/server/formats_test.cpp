@@ -273,3 +273,31 @@ TEST_CASE("QGroundControl plans: valid, destinations back in order within 1 mm",
   CHECK_THROWS_AS(plan_from_map(s.view, "nobody"), ProtocolError);
   CHECK_FALSE(plan_problems(json::parse(R"({"fileType":"Plan","version":1})")).empty());
 }
+
+TEST_CASE("plan and GeoJSON checkers report members of the wrong type and never throw",
+          "[formats]") {
+  // Inputs the fuzzers found: json::value throws on a non-object or on a
+  // member of another type, which ended the checker (and the CLI) with a
+  // type_error instead of a report.
+  const json mission_a_number = json::parse(
+      R"({"fileType":"Plan","version":1,"mission":1,"groundStation":"QGroundControl"})");
+  std::vector<std::string> problems;
+  REQUIRE_NOTHROW(problems = plan_problems(mission_a_number));
+  CHECK_FALSE(problems.empty());
+  const json odd_members = json::parse(R"({"fileType":7,"version":"1","mission":{"version":[2],
+    "items":[{"type":{"a":1},"doJumpId":"one","frame":"x","autoContinue":true,"command":16,
+              "params":[0,0,0,0,47.3,8.5,50]},
+             {"type":"SimpleItem","doJumpId":1e300,"frame":3.5,"autoContinue":true,"command":16,
+              "params":[0,0,0,0,47.3,8.5,50]}]}})");
+  REQUIRE_NOTHROW(problems = plan_problems(odd_members));
+  CHECK_FALSE(problems.empty());
+  try {
+    (void)waypoints_from_plan(odd_members);
+  } catch (const ProtocolError& e) {
+    CHECK_FALSE(e.field().empty());  // refused by name, or read: never a type_error
+  }
+  const json feature_type_object = json::parse(R"({"type":"FeatureCollection","features":[
+    {"type":{"name":"masts"},"geometry":{"type":"Point","coordinates":[7.5,47.3]}}]})");
+  REQUIRE_NOTHROW(problems = geojson_problems(feature_type_object));
+  CHECK_FALSE(problems.empty());
+}
