@@ -20,6 +20,26 @@ using namespace uavroute;
 
 namespace {
 
+// A landing mission's create: `uavs` UAVs of turn radius `radius`, as many
+// sites and a spare one at the centre, `n` destinations, all uniform in a
+// square of side `side`.
+CreateMission landing_create(std::mt19937& rng, int uavs, double side, double radius, int n) {
+  CreateMission c;
+  std::uniform_real_distribution<double> coord(0.0, side);
+  for (int i = 0; i < uavs; ++i) {
+    Uav u;
+    u.id = "u" + std::to_string(i);
+    u.pose = {coord(rng), coord(rng), 0.0};
+    u.turn_radius = radius;
+    c.uavs.push_back(u);
+    c.terminals.push_back({"t" + std::to_string(i), {coord(rng), coord(rng)}});
+  }
+  c.terminals.push_back({"spare", {side / 2.0, side / 2.0}});
+  for (int i = 0; i < n; ++i)
+    c.destinations.push_back({"d" + std::to_string(i), {coord(rng), coord(rng)}});
+  return c;
+}
+
 struct Stream {
   CfPoints points;
   ConstrainedForest forest;
@@ -135,20 +155,8 @@ TEST_CASE("constrained_forest_local: other changes are left to the repair", "[la
 TEST_CASE("landing mission: hubs removed and points added between others, verified after each",
           "[landing]") {
   Mission m;
-  CreateMission c;
   std::mt19937 rng(21);
-  std::uniform_real_distribution<double> coord(0.0, 2000.0);
-  for (int i = 0; i < 4; ++i) {
-    Uav u;
-    u.id = "u" + std::to_string(i);
-    u.pose = {coord(rng), coord(rng), 0.0};
-    u.turn_radius = 20.0;
-    c.uavs.push_back(u);
-    c.terminals.push_back({"t" + std::to_string(i), {coord(rng), coord(rng)}});
-  }
-  c.terminals.push_back({"spare", {1000.0, 1000.0}});
-  for (int i = 0; i < 120; ++i)
-    c.destinations.push_back({"d" + std::to_string(i), {coord(rng), coord(rng)}});
+  CreateMission c = landing_create(rng, 4, 2000.0, 20.0, 120);
   c.destinations.push_back({"corner0", {-10.0, -10.0}});
   c.destinations.push_back({"corner1", {2010.0, 2010.0}});
   m.apply(c);
@@ -232,20 +240,9 @@ TEST_CASE("landing mission: the instance kept change by change is the one rebuil
   Mission::Options options;
   options.landing_anchor_slack = 0.0;
   Mission m(options);
-  CreateMission c;
   std::mt19937 rng(33);
+  CreateMission c = landing_create(rng, 3, 1000.0, 15.0, 30);
   std::uniform_real_distribution<double> coord(0.0, 1000.0);
-  for (int i = 0; i < 3; ++i) {
-    Uav u;
-    u.id = "u" + std::to_string(i);
-    u.pose = {coord(rng), coord(rng), 0.0};
-    u.turn_radius = 15.0;
-    c.uavs.push_back(u);
-    c.terminals.push_back({"t" + std::to_string(i), {coord(rng), coord(rng)}});
-  }
-  c.terminals.push_back({"spare", {500.0, 500.0}});
-  for (int i = 0; i < 30; ++i)
-    c.destinations.push_back({"d" + std::to_string(i), {coord(rng), coord(rng)}});
   m.apply(c);
   std::uint64_t layout = m.plan_job().layout;
   bool renumbered = false;
