@@ -5,18 +5,9 @@
 # refused naming the field with no mission made.
 set -euo pipefail
 uavrouted=$1 uavroute=$2
-work=$(mktemp -d)
-pid=""
-trap '[ -n "$pid" ] && kill $pid 2>/dev/null; wait 2>/dev/null || true; rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
-run() { rc=0; timeout 60 "$uavroute" "$@" > "$work/out" 2> "$work/err" || rc=$?; }
-want_rc() { [ "$rc" = "$1" ] || fail "$2: exit status $rc, expected $1; $(cat "$work/out" "$work/err")"; }
+. "$(dirname "$0")/cli_lib.sh"
 
-"$uavrouted" --listen 127.0.0.1:0 --data "$work/data" --log-level warn --no-fsync \
-  --optimiser-threads 0 > "$work/server.out" &
-pid=$!
-for _ in $(seq 100); do grep -q "listening on" "$work/server.out" 2>/dev/null && break; sleep 0.1; done
-export UAVROUTE_SERVER=$(sed -n 's/^listening on //p' "$work/server.out")
+start_server --optimiser-threads 0
 
 cat > "$work/mission.json" <<'JSON'
 {"uavs": [{"id": "a", "x": 0, "y": 0, "turn_radius": 30},

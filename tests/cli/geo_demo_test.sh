@@ -9,20 +9,12 @@
 # naming --origin.
 set -euo pipefail
 uavrouted=$1 uavroute=$2 scenario=$3
-work=$(mktemp -d)
-pid=""
-trap '[ -n "$pid" ] && kill $pid 2>/dev/null; wait 2>/dev/null || true; rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
-run() { rc=0; timeout 120 "$uavroute" "$@" > "$work/out" 2> "$work/err" || rc=$?; }
-want_rc() { [ "$rc" = "$1" ] || fail "$2: exit status $rc, expected $1; stderr: $(cat "$work/err")"; }
+run_timeout=120
+. "$(dirname "$0")/cli_lib.sh"
 has() { grep -q -- "$1" "$2" || fail "'$1' not in $2: $(cat "$2")"; }
 
 # No optimiser: the routes exported are those routes.get read.
-"$uavrouted" --listen 127.0.0.1:0 --data "$work/data" --log-level warn --no-fsync \
-  --optimiser-threads 0 > "$work/server.out" &
-pid=$!
-for _ in $(seq 100); do grep -q "listening on" "$work/server.out" 2>/dev/null && break; sleep 0.1; done
-export UAVROUTE_SERVER=$(sed -n 's/^listening on //p' "$work/server.out")
+start_server --optimiser-threads 0
 
 run replay "$scenario" --speed 0 --mission zurich; want_rc 0 "replay"
 has "changes applied" "$work/out"; has "verify: ok" "$work/out"

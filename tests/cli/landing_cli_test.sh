@@ -6,20 +6,8 @@
 # data: the mission comes back with its sites and verifies again.
 set -euo pipefail
 uavrouted=$1 uavroute=$2 scenario=$3
-work=$(mktemp -d)
-pid=""
-trap '[ -n "$pid" ] && kill $pid 2>/dev/null; wait 2>/dev/null || true; rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
-run() { rc=0; timeout 120 "$uavroute" "$@" > "$work/out" 2> "$work/err" || rc=$?; }
-want_rc() { [ "$rc" = "$1" ] || fail "$2: exit status $rc, expected $1; stderr: $(cat "$work/err")"; }
-has() { grep -q -- "$1" "$2" || fail "'$1' not in $2: $(cat "$2")"; }
-start_server() {
-  "$uavrouted" --listen 127.0.0.1:0 --data "$work/data" --log-level warn --no-fsync > "$work/server.out" &
-  pid=$!
-  for _ in $(seq 100); do grep -q "listening on" "$work/server.out" 2>/dev/null && break; sleep 0.1; done
-  UAVROUTE_SERVER=$(sed -n 's/^listening on //p' "$work/server.out")
-  export UAVROUTE_SERVER
-}
+run_timeout=120
+. "$(dirname "$0")/cli_lib.sh"
 start_server
 lines=$(wc -l < "$scenario")
 run replay "$scenario" --mission landing --speed 0; want_rc 0 "replay"

@@ -8,28 +8,18 @@
 # shuts down); named errors and their exit statuses.
 set -euo pipefail
 uavrouted=$1 uavroute=$2 scenario=$3
-work=$(mktemp -d)
-pid=""
-trap '[ -n "$pid" ] && kill $pid 2>/dev/null; wait 2>/dev/null || true; rm -rf "$work"' EXIT
+. "$(dirname "$0")/cli_lib.sh"
 passed=0
-fail() { echo "FAILED: $*" >&2; exit 1; }
 ok() { passed=$((passed + 1)); }
-# Runs the CLI (at most 60 s) with stdout and stderr in files; sets rc.
-run() { rc=0; timeout 60 "$uavroute" "$@" > "$work/out" 2> "$work/err" || rc=$?; }
-want_rc() { [ "$rc" = "$1" ] || fail "$2: exit status $rc, expected $1; stderr: $(cat "$work/err")"; }
-has() { grep -q -- "$1" "$2" || fail "'$1' not in $2: $(cat "$2")"; }
 wait_for() {  # PATTERN FILE: up to 10 s
   for _ in $(seq 100); do grep -q -- "$1" "$2" 2>/dev/null && return 0; sleep 0.1; done
   fail "'$1' never appeared in $2: $(cat "$2")"
 }
 
-start_server() {
-  "$uavrouted" --listen 127.0.0.1:0 --data "$work/data" --log-level warn --no-fsync > "$work/server.out" &
-  pid=$!
-  wait_for "listening on" "$work/server.out"
-  server=$(sed -n 's/^listening on //p' "$work/server.out")
-}
 start_server
+# The first commands find the server from --server alone.
+server=$UAVROUTE_SERVER
+unset UAVROUTE_SERVER
 
 # --- the server: before the command, after it, from the environment.
 run --server "$server" mission list; want_rc 0 "--server before"; has "no missions on $server" "$work/out"

@@ -5,10 +5,7 @@
 # PYTHONPATH, from another directory too.
 set -euo pipefail
 uavrouted=$1 python=$2 client_dir=$(cd "$3" && pwd) readme=$4
-work=$(mktemp -d)
-pid=""
-trap '[ -n "$pid" ] && kill $pid 2>/dev/null; wait 2>/dev/null || true; rm -rf "$work"' EXIT
-fail() { echo "FAILED: $*" >&2; exit 1; }
+. "$(dirname "$0")/cli_lib.sh"
 
 # A copy, so that the build leaves nothing in the source tree.
 cp -r "$client_dir" "$work/src"
@@ -16,11 +13,8 @@ cp -r "$client_dir" "$work/src"
 "$work/venv/bin/pip" install --quiet --no-build-isolation --no-index --no-cache-dir "$work/src" \
   > "$work/pip.log" 2>&1 || fail "pip install: $(cat "$work/pip.log")"
 
-"$uavrouted" --listen 127.0.0.1:0 --data "$work/data" --log-level warn --no-fsync > "$work/server.out" &
-pid=$!
-for _ in $(seq 100); do grep -q "listening on" "$work/server.out" && break; sleep 0.1; done
-port=$(sed -n 's/^listening on 127.0.0.1://p' "$work/server.out")
-[ -n "$port" ] || fail "no server"
+start_server
+port=${UAVROUTE_SERVER##*:}
 
 # The README's snippet: its indented block that imports the client.
 "$python" - "$readme" "$port" > "$work/snippet.py" <<'PY'

@@ -20,18 +20,20 @@ using namespace uavroute::server;
 
 namespace {
 
-struct Sink : Subscriber {
-  std::size_t lines = 0;
-  void deliver(std::string line) override {
-    (void)protocol::parse_line(line);  // notifications are valid JSON too
-    ++lines;
-  }
-};
-
 [[noreturn]] void fail(const char* what, const std::string& detail) {
   std::fprintf(stderr, "request fuzzer: %s: %s\n", what, detail.substr(0, 500).c_str());
   std::abort();
 }
+
+struct Sink : Subscriber {
+  std::size_t lines = 0;
+  void deliver(std::string line) override {
+    // Notifications are valid JSON too (checked without building a tree:
+    // the harness's own parses were a fifth of its time).
+    if (!nlohmann::json::accept(line)) fail("a notification is not JSON", line);
+    ++lines;
+  }
+};
 
 // One store and one service for the whole run (opening a store costs more
 // than most inputs): every input starts with no mission and leaves none.
@@ -66,11 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string out = handle_line(service, input.substr(start, end - start), sink);
     if (!out.empty()) {
       if (out.find('\n') != std::string::npos) fail("an answer spans lines", out);
-      try {
-        (void)protocol::parse_line(out);
-      } catch (const std::exception& e) {
-        fail("an answer is not JSON", out);
-      }
+      if (!nlohmann::json::accept(out)) fail("an answer is not JSON", out);
     }
     start = end + 1;
   }

@@ -13,17 +13,14 @@
 #include "server/service.hpp"
 #include "server/store/record_codec.hpp"
 #include "server/store/sqlite_store.hpp"
+#include "tests/server/service_call.hpp"
 
 using namespace uavroute;
 using namespace uavroute::server;
+using namespace uavroute::server::test;
 using nlohmann::json;
 
 namespace {
-
-json call(Service& s, const std::string& method, const json& params) {
-  const json req = {{"jsonrpc", "2.0"}, {"id", 1}, {"method", method}, {"params", params}};
-  return json::parse(handle_line(s, req.dump(), nullptr));
-}
 
 json capped_create(json max_uavs) {
   json uavs = json::array(), dests = json::array();

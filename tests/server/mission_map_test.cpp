@@ -16,17 +16,14 @@
 #include "server/protocol/qgc_plan.hpp"
 #include "server/request_handler.hpp"
 #include "server/service.hpp"
+#include "tests/server/service_call.hpp"
 
 using namespace uavroute;
 using namespace uavroute::server;
+using namespace uavroute::server::test;
 using nlohmann::json;
 
 namespace {
-
-json call(Service& s, const std::string& method, const json& params) {
-  const json req = {{"jsonrpc", "2.0"}, {"id", 1}, {"method", method}, {"params", params}};
-  return json::parse(handle_line(s, req.dump(), nullptr));
-}
 
 const json kMission = {
     {"mission", "field"},

@@ -7,8 +7,7 @@
 #include <set>
 #include <thread>
 
-#include "server/protocol/line.hpp"
-#include "server/request_handler.hpp"
+#include "tests/server/service_call.hpp"
 
 namespace uavroute::test {
 
@@ -17,10 +16,7 @@ using server::Service;
 using server::Store;
 
 json call(Service& s, const std::string& method, const json& params) {
-  const std::string out = server::handle_line(
-      s, protocol::dump({{"jsonrpc", "2.0"}, {"id", 1}, {"method", method}, {"params", params}}),
-      nullptr);
-  return json::parse(out);
+  return server::test::call(s, method, params);
 }
 
 void fill(Service& s) {
