@@ -125,10 +125,10 @@ void CtForest::update(const std::vector<Point>& uavs, std::size_t max_uavs) {
     ++stats_.tree_reads;
   } else if (uavs.size() == uavs_.size()) {
     moved_root_costs(uavs);  // max_uavs alone may have changed: then none moved
-    ++stats_.partial_costs;
+    ++stats_.moved_costs;
   } else {
     all_root_costs(uavs);  // a UAV came or went: every index shifts
-    ++stats_.partial_costs;
+    ++stats_.fleet_costs;
   }
   try {
     solve(uavs.size(), max_uavs);

@@ -48,10 +48,10 @@ class CtForest {
     std::uint64_t updates = 0;     // calls of update()
     std::uint64_t skipped = 0;     // nothing changed: the tree and orders kept as they were
     std::uint64_t tree_reads = 0;  // destinations changed: the MST read again, all root costs
-    // The destinations as they were: the MST not read again, the root costs
-    // of the anchors that moved recomputed (all of them when a UAV came or
-    // went), then the exchanges.
-    std::uint64_t partial_costs = 0;
+    // The destinations as they were (the MST not read again), then the
+    // exchanges, after either
+    std::uint64_t moved_costs = 0;  // the same UAVs: the root costs of the anchors that moved
+    std::uint64_t fleet_costs = 0;  // a UAV came or went: every root cost (every index shifts)
   };
 
   /// The destinations (keys, sorted and distinct, with their points) at

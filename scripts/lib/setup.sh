@@ -99,6 +99,26 @@ uavroute_build_sanitized() {
   cmake --build build-asan -j"$(nproc)"
 }
 
+# The light fuzzing build: the request harness alone, with UBSan and
+# LeakSanitizer but without ASan, into build-fuzz/, for long runs (about
+# twice the executions a second; docs/testing.md). Clang 14 links no UBSan
+# runtime beside LSan's, so its standalone archives end the link line.
+uavroute_build_fuzz_light() {
+  local launcher=() rt
+  if command -v ccache >/dev/null 2>&1; then
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    export CCACHE_BASEDIR="$PWD"
+  fi
+  rt="$(clang++ -print-resource-dir)/lib/linux"
+  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    "-DCMAKE_CXX_FLAGS=-fsanitize=undefined,leak -fno-sanitize-recover=undefined -fno-omit-frame-pointer -fdebug-prefix-map=$PWD=." \
+    "-DCMAKE_CXX_STANDARD_LIBRARIES=$rt/libclang_rt.ubsan_standalone-x86_64.a $rt/libclang_rt.ubsan_standalone_cxx-x86_64.a" \
+    -DCMAKE_TRY_COMPILE_PLATFORM_VARIABLES=CMAKE_CXX_STANDARD_LIBRARIES \
+    -DCMAKE_LIBRARY_ARCHITECTURE="$(gcc -print-multiarch)" \
+    -DUAVROUTE_FUZZ=ON -DUAVROUTE_BUILD_BENCHMARKS=OFF -DUAVROUTE_WERROR=ON "${launcher[@]}"
+  cmake --build build-fuzz -j"$(nproc)" --target request_fuzzer
+}
+
 # The ctest names (a regular expression for ctest -E) the sanitizer stage
 # leaves out, each for a reason written here and in docs/testing.md:
 # - the 100,000-point MST agreement: minutes under the sanitizers; the

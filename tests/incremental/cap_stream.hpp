@@ -124,8 +124,9 @@ inline CtInputs ct_inputs(const Mission& m) {
 
 // The change between `before` and the mission's state now took the update
 // path it should: skipped when neither the destinations nor the anchors
-// changed, the MST not read again when only anchors did, read when a
-// destination came or went.
+// changed; the MST not read again when only anchors did (the moved ones'
+// root costs when the UAVs are the same, all of them when one came or
+// went); read when a destination came or went. Each update takes one path.
 inline void check_ct_path(const Mission& m, const CtInputs& before, const CtForest::Stats& was) {
   const CtInputs now = ct_inputs(m);
   const CtForest::Stats& is = m.ct_forest().stats();
@@ -134,11 +135,18 @@ inline void check_ct_path(const Mission& m, const CtInputs& before, const CtFore
   INFO("same destinations " << same_dests << ", same anchors " << same_anchors);
   if (same_dests) REQUIRE(is.tree_reads == was.tree_reads);
   if (!same_dests) REQUIRE(is.tree_reads > was.tree_reads);
+  REQUIRE(is.skipped + is.tree_reads + is.moved_costs + is.fleet_costs == is.updates);
   if (same_dests && same_anchors) {
-    REQUIRE(is.partial_costs == was.partial_costs);
+    REQUIRE(is.moved_costs == was.moved_costs);
+    REQUIRE(is.fleet_costs == was.fleet_costs);
     REQUIRE(is.skipped - was.skipped == is.updates - was.updates);
   }
-  if (same_dests && !same_anchors) REQUIRE(is.partial_costs > was.partial_costs);
+  const bool same_fleet = now.anchors.size() == before.anchors.size();
+  if (same_dests && !same_anchors && same_fleet) {
+    REQUIRE(is.moved_costs > was.moved_costs);
+    REQUIRE(is.fleet_costs == was.fleet_costs);
+  }
+  if (same_dests && !same_fleet) REQUIRE(is.fleet_costs > was.fleet_costs);
 }
 
 // One random change of a stream: adds (some at a point already used),

@@ -1,7 +1,8 @@
 // CtForest, a capped mission's CT tree, against trees from scratch: after
 // every change of random streams (weight, and orders wherever no two trees
-// tie), the update path each change takes (skipped, root costs alone, the
-// MST read again), and the bulk build against n insertions.
+// tie), the update path each change takes (skipped, the moved anchors'
+// root costs alone, every root cost when a UAV came or went, the MST read
+// again), and the bulk build against n insertions.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -37,14 +38,16 @@ TEST_CASE("capped mission: CT's incremental tree equals one from scratch after e
         }
         const CtForest::Stats& st = m.ct_forest().stats();
         total.skipped += st.skipped;
-        total.partial_costs += st.partial_costs;
+        total.moved_costs += st.moved_costs;
+        total.fleet_costs += st.fleet_costs;
         total.tree_reads += st.tree_reads;
       }
     }
   }
   // Every path was taken somewhere in the streams.
   CHECK(total.skipped > 0);
-  CHECK(total.partial_costs > 0);
+  CHECK(total.moved_costs > 0);
+  CHECK(total.fleet_costs > 0);
   CHECK(total.tree_reads > 0);
 }
 
