@@ -8,7 +8,9 @@ set -euo pipefail
 uavrouted=$1 uavroute=$2 scenario=$3
 run_timeout=120
 . "$(dirname "$0")/cli_lib.sh"
-start_server
+# No background optimiser: the sites in use, read below, stay in use until
+# the next command (a background improvement could move a UAV to a free one).
+start_server --optimiser-threads 0
 lines=$(wc -l < "$scenario")
 run replay "$scenario" --mission landing --speed 0; want_rc 0 "replay"
 has "$lines/$lines changes applied" "$work/out"; has "^verify: ok" "$work/out"
@@ -32,7 +34,7 @@ run uav set-home landing heron 0 0; want_rc 1 "set-home on a landing mission"; h
 run routes landing --json; want_rc 0 "routes before"
 before=$(grep -o '"lower_bound":[^,]*' "$work/out")
 kill "$pid"; wait "$pid" 2>/dev/null || true; pid=""
-start_server
+start_server --optimiser-threads 0
 for _ in $(seq 100); do
   run routes landing --json; [ "$rc" = 0 ] && break; sleep 0.1
 done
