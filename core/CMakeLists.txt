@@ -27,6 +27,8 @@ add_library(uavroute_core STATIC
   constrained_forest_repair.cpp
   constrained_forest_local.cpp
   cf_local_certificate.cpp
+  cf_local_index.cpp
+  cf_local_rejoin.cpp
   degree_constrained_mst.cpp
   perfect_matching.cpp
   local_search.cpp

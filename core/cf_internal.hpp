@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/cf_local_index.hpp"
 #include "core/common_basis.hpp"
 #include "core/constrained_forest.hpp"
 #include "core/matroid_intersection.hpp"
@@ -52,18 +53,20 @@ std::vector<Edge> cf_violations(const CfPoints& p, const std::vector<Edge>& fore
 /// too may succeed). `checked` counts the pairs examined.
 /// `geometry` is the instance's (built once for every call on it).
 struct CfLocalGeometry {
-  CfMatroids mats;
-  std::vector<Point> at;           // per vertex
-  std::vector<VertexId> by_x;      // vertices by x
-  std::vector<double> xs;          // their x
-  std::vector<VertexId> of1, of2;  // per class but 0 of M1, M2: its vertex
+  std::vector<Point> at;       // per vertex
+  std::vector<VertexId> by_x;  // vertices by x
+  std::vector<double> xs;      // their x
   explicit CfLocalGeometry(const CfPoints& p);
 };
+/// `index` is the kept index of `forest` but for the trees of the `fresh`
+/// edges' ends and `changed_tree` (a depot's index, or none: beyond the
+/// depots), which are indexed again; invalid or of another size, every
+/// tree is. On success it is the index of `forest` with its new splits.
 bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& geometry,
                         const std::vector<Edge>& forest, std::vector<std::int64_t>& w1,
                         const std::vector<std::size_t>& fresh, double scale,
-                        std::size_t max_sources, std::size_t& checked,
-                        std::vector<std::size_t>* blame = nullptr);
+                        std::size_t max_sources, std::size_t& checked, CfLocalIndex& index,
+                        std::uint32_t changed_tree, std::vector<std::size_t>* blame = nullptr);
 
 /// The forest of a common basis of the candidates, with its split.
 ConstrainedForest cf_forest_of(const CfPoints& p, const std::vector<Edge>& cand,

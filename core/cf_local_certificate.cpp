@@ -22,91 +22,12 @@
 
 #include "core/cf_internal.hpp"
 #include "core/cf_local_splits.hpp"
+#include "core/cf_local_trees.hpp"
 #include "core/geometry.hpp"
-#include "core/graphic_forest.hpp"
 
 namespace uavroute::detail {
 
-namespace {
-
-constexpr std::int64_t kEmpty = std::numeric_limits<std::int64_t>::min() / 8;  // the empty path
-
-constexpr std::size_t kMaxFresh = 16;
-
-// Path maxima of `w` from class `from` over `f`, never entering class
-// `block` (kNone: none), leaving out the new edges (fresh[id]: its bit, 0
-// for the others): the maximum, the edge that attains it (kNone on an
-// empty path) and which new edges the path holds, for the classes reached
-// (stamped with `now`).
-struct Maxima {
-  std::vector<std::int64_t> value;
-  std::vector<std::size_t> arg;
-  std::vector<Mask> crossed;
-  std::vector<std::uint32_t> stamp;
-  std::vector<std::size_t> visited;  // the classes reached, in order
-  std::uint32_t now = 0;
-  explicit Maxima(std::size_t classes)
-      : value(classes), arg(classes), crossed(classes), stamp(classes, 0) {}
-  bool reached(std::size_t c) const { return stamp[c] == now; }
-};
-
-void maxima_beside(const GraphicForest& f, std::size_t from, std::size_t block,
-                   const std::vector<std::int64_t>& w, const std::vector<Mask>& fresh, Maxima& out,
-                   std::vector<std::size_t>& stack) {
-  ++out.now;
-  out.visited.assign(1, from);
-  out.stamp[from] = out.now;
-  out.value[from] = kEmpty;
-  out.arg[from] = GraphicForest::kNone;
-  out.crossed[from] = 0;
-  stack.assign(1, from);
-  while (!stack.empty()) {
-    const std::size_t k = stack.back();
-    stack.pop_back();
-    const auto [lo, hi] = f.neighbours(k);
-    for (auto it = lo; it != hi; ++it) {
-      const std::size_t c = it->first, id = it->second;
-      if (c == block || out.stamp[c] == out.now) continue;
-      const Mask bit = fresh[id];
-      const bool higher = !bit && w[id] > out.value[k];
-      out.stamp[c] = out.now;
-      out.visited.push_back(c);
-      out.value[c] = higher ? w[id] : out.value[k];
-      out.arg[c] = higher ? id : out.arg[k];
-      out.crossed[c] = static_cast<Mask>(out.crossed[k] | bit);
-      stack.push_back(c);
-    }
-  }
-}
-
-// The path from class ca to class cb: within `local` (ca's side of class
-// 0) when it reached cb, else through class 0, where the two root paths of
-// `root` meet and share no edge.
-struct PathMax {
-  std::int64_t value;
-  std::size_t arg;
-  Mask crossed;
-};
-PathMax path_max(const Maxima& local, const Maxima& root, std::size_t ca, std::size_t cb) {
-  if (local.reached(cb)) return {local.value[cb], local.arg[cb], local.crossed[cb]};
-  const bool b_side = root.value[cb] > root.value[ca];
-  return {b_side ? root.value[cb] : root.value[ca], b_side ? root.arg[cb] : root.arg[ca],
-          static_cast<Mask>(root.crossed[ca] | root.crossed[cb])};
-}
-
-// The vertices below forest edge `id` in `f` (the side without its root).
-void mark_below(const GraphicForest& f, std::size_t id, const std::vector<VertexId>& vertex_of,
-                std::vector<char>& mark) {
-  const std::size_t c = f.child_of(id);
-  for (std::size_t t = f.tin(c); t < f.tout(c); ++t) {
-    const VertexId v = vertex_of[f.order()[t]];
-    if (v != kNoVertex) mark[v] = 1;
-  }
-}
-
-}  // namespace
-
-CfLocalGeometry::CfLocalGeometry(const CfPoints& p) : mats(cf_matroids(p)) {
+CfLocalGeometry::CfLocalGeometry(const CfPoints& p) {
   const std::size_t nv = p.size();
   at.resize(nv);
   for (VertexId v = 0; v < nv; ++v)
@@ -146,72 +67,108 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) : mats(cf_matroids(p)) {
   xs.resize(nv);
   for (std::size_t i = 0; i < nv; ++i)
     xs[i] = at[by_x[i]].x;
-  // Classes other than 0 are single vertices in both matroids.
-  of1.assign(mats.m1.classes, kNoVertex), of2.assign(mats.m2.classes, kNoVertex);
-  for (VertexId v = 0; v < nv; ++v) {
-    if (mats.m1.klass[v] != 0) of1[mats.m1.klass[v]] = v;
-    if (mats.m2.klass[v] != 0) of2[mats.m2.klass[v]] = v;
-  }
 }
 
 namespace {
 
-// The check of one forest with its new edges: the trees indexed, the
-// points below the new edges (the sources), every class's path to class 0,
-// and the constraints the pairs put on the new splits.
+constexpr std::size_t kMaxFresh = 16;
+
+// The maximum of a path's splits beside the new edges, the edge attaining
+// it (an id of the forest, or the child vertex of a parent edge in the
+// index: resolved only when blamed) and the new edges it holds.
+struct PathMax {
+  std::int64_t value;
+  std::size_t arg;  // kNoId: see child
+  VertexId child;   // kNoVertex: an empty path
+  Mask crossed;
+};
+
+// Path maxima from point `from` over the changed trees, never entering a
+// root of the matroid (a depot for M1, a terminal for M2): the points of
+// from's side of class 0, stamped with `now`.
+struct Local {
+  std::vector<std::int64_t> value;
+  std::vector<std::size_t> arg;
+  std::vector<Mask> crossed;
+  std::vector<std::uint32_t> stamp;
+  std::vector<VertexId> visited, stack;
+  std::uint32_t now = 0;
+  bool everything = false;  // `from` is a root: its side is the whole forest
+  explicit Local(std::size_t nv) : value(nv), arg(nv), crossed(nv), stamp(nv, 0) {}
+  bool reached(VertexId v) const { return stamp[v] == now; }
+};
+
+void local_maxima(const CfTrees& trees, VertexId from, bool second, std::size_t m,
+                  const std::vector<std::int64_t>& w1, const std::vector<Mask>& bits, Local& out) {
+  const auto is_root = [&](VertexId v) { return second ? v >= m && v < 2 * m : v < m; };
+  ++out.now;
+  out.everything = is_root(from);
+  out.visited.assign(1, from);
+  if (out.everything) return;
+  out.stamp[from] = out.now;
+  out.value[from] = kCfEmptyPath, out.arg[from] = kNoId, out.crossed[from] = 0;
+  out.stack.assign(1, from);
+  while (!out.stack.empty()) {
+    const VertexId k = out.stack.back();
+    out.stack.pop_back();
+    const auto [lo, hi] = trees.around(k);
+    for (auto it = lo; it != hi; ++it) {
+      const auto [c, id] = *it;
+      if (is_root(c) || out.stamp[c] == out.now) continue;
+      const Mask bit = bits[id];
+      const std::int64_t s = second ? trees.units[id] - w1[id] : w1[id];
+      const bool higher = !bit && s > out.value[k];
+      out.stamp[c] = out.now;
+      out.visited.push_back(c);
+      out.value[c] = higher ? s : out.value[k];
+      out.arg[c] = higher ? id : out.arg[k];
+      out.crossed[c] = static_cast<Mask>(out.crossed[k] | bit);
+      out.stack.push_back(c);
+    }
+  }
+}
+
+// The check of one forest with its new edges: the changed trees indexed
+// (the others as kept), the points below the new edges (the sources), and
+// the constraints the pairs put on the new splits.
 class LocalCheck {
  public:
   LocalCheck(const CfPoints& p, const CfLocalGeometry& g, const std::vector<Edge>& forest,
-             const std::vector<std::int64_t>& w1, double scale, std::size_t k)
+             const std::vector<std::int64_t>& w1, const std::vector<Mask>& bits, double scale,
+             std::size_t k, const CfLocalIndex& index, const CfTrees& trees)
       : p_(p),
         g_(g),
         forest_(forest),
         w1_(w1),
+        bit_(bits),
+        index_(index),
+        trees_(trees),
+        m_(p.depots.size()),
         scale_(scale),
         scale2_(scale * scale),
         splits_(k),
         wr_(k),
-        root1_(g.mats.m1.classes),
-        root2_(g.mats.m2.classes),
-        max1_(g.mats.m1.classes),
-        max2_(g.mats.m2.classes),
+        max1_(p.size()),
+        max2_(p.size()),
+        source_(p.size(), 0),
         done_(p.size(), 0) {}
 
-  // False when the forest is no common basis or too many points lie below
-  // the new edges.
+  // False when a new edge is not where the index says or too many points
+  // lie below the new edges.
   bool prepare(const std::vector<std::size_t>& fresh, std::size_t max_sources) {
-    const CfMatroids& mats = g_.mats;
-    std::vector<std::size_t> ids(forest_.size());
-    std::iota(ids.begin(), ids.end(), std::size_t{0});
-    f1_.build(mats.m1, forest_, ids);
-    f2_.build(mats.m2, forest_, ids);
-    for (std::size_t c = 0; c < mats.m1.classes; ++c) {
-      if (!f1_.connected(c, 0) || !f2_.connected(c, 0)) return false;  // not a common basis
-    }
-    w2_.resize(forest_.size());
-    for (std::size_t i = 0; i < forest_.size(); ++i)
-      w2_[i] = cf_units(g_.at[forest_[i].u], g_.at[forest_[i].v], scale_) - w1_[i];
-    bit_.assign(forest_.size(), 0);
-    source_.assign(p_.size(), 0);
     for (std::size_t i = 0; i < fresh.size(); ++i) {
-      if (fresh[i] >= forest_.size() || bit_[fresh[i]]) return false;
-      bit_[fresh[i]] = static_cast<Mask>(1u << i);
-      wr_[i] = cf_units(g_.at[forest_[fresh[i]].u], g_.at[forest_[fresh[i]].v], scale_);
-      mark_below(f1_, fresh[i], g_.of1, source_);
-      mark_below(f2_, fresh[i], g_.of2, source_);
+      const Edge& e = forest_[fresh[i]];
+      wr_[i] = trees_.units[fresh[i]];
+      if (!below(e, fresh[i], false) || !below(e, fresh[i], true)) return false;
+      if (sources_.size() > max_sources) return false;  // too wide to be local
     }
-    for (VertexId v = 0; v < p_.size(); ++v) {
-      if (source_[v]) sources_.push_back(v);
+    std::sort(sources_.begin(), sources_.end());
+    // The largest split beside the new edges on any root path: every edge
+    // is some point's parent edge, and its tree's top holds it.
+    for (std::size_t d = 0; d < m_; ++d) {
+      top1_ = std::max(top1_, index_.top1[d]);
+      top2_ = std::max(top2_, index_.top2[d]);
     }
-    if (sources_.size() > max_sources) return false;  // too wide to be local
-    // Every class's path to class 0 once; each source's own side of class
-    // 0 by a search of its own (the trees there are the change's).
-    maxima_beside(f1_, 0, GraphicForest::kNone, w1_, bit_, root1_, stack_);
-    maxima_beside(f2_, 0, GraphicForest::kNone, w2_, bit_, root2_, stack_);
-    for (std::size_t c : root1_.visited)
-      top1_ = std::max(top1_, root1_.value[c]);
-    for (std::size_t c : root2_.visited)
-      top2_ = std::max(top2_, root2_.value[c]);
     all_ = static_cast<Mask>((1u << fresh.size()) - 1);
     return true;
   }
@@ -221,23 +178,29 @@ class LocalCheck {
   // Every pair at source a that a new edge separates; false when one fails
   // whatever the splits (its old edges' maxima, if to blame, in `blame`).
   bool source(VertexId a, std::size_t& checked, std::vector<std::size_t>* blame) {
-    const CfMatroids& mats = g_.mats;
-    a_ = a, k1_ = mats.m1.klass[a], k2_ = mats.m2.klass[a];
-    maxima_beside(f1_, k1_, 0, w1_, bit_, max1_, stack_);
-    maxima_beside(f2_, k2_, 0, w2_, bit_, max2_, stack_);
+    a_ = a;
+    local_maxima(trees_, a, false, m_, w1_, bit_, max1_);
+    local_maxima(trees_, a, true, m_, w1_, bit_, max2_);
     ++tick_;
     // No pair from a matters at or beyond this weight (every maximum is at
     // most top1, top2; every new edge possibly on either path).
     const double far = static_cast<double>(splits_.matters(top1_, top2_, all_, all_, wr_)) + 1.0;
     far2_ = far * far;
-    // The points on a's side of class 0 in either tree, then the others:
-    // their paths pass class 0 in both, with maxima at most top1 and top2
-    // beyond a's own, so only those nearer than what that allows matter.
-    for (std::size_t c : max1_.visited) {
-      if (c != 0 && !pair(g_.of1[c], checked, blame)) return false;
-    }
-    for (std::size_t c : max2_.visited) {
-      if (c != 0 && !pair(g_.of2[c], checked, blame)) return false;
+    // The points on a's side of class 0 in either tree (every point when a
+    // is that class), then the others: their paths pass class 0 in both,
+    // with maxima at most top1 and top2 beyond a's own, so only those
+    // nearer than what that allows matter.
+    for (int second = 0; second < 2; ++second) {
+      const Local& l = second ? max2_ : max1_;
+      if (l.everything) {
+        for (VertexId b = 0; b < p_.size(); ++b) {
+          if (!is_root(b, second) && !pair(b, checked, blame)) return false;
+        }
+      } else {
+        for (VertexId b : l.visited) {
+          if (!pair(b, checked, blame)) return false;
+        }
+      }
     }
     // Below the new edges (the sources) paths may hold more of them.
     for (VertexId b : sources_) {
@@ -246,8 +209,8 @@ class LocalCheck {
     // Elsewhere a path through class 0 holds only the new edges of a's own
     // path to it.
     const std::int64_t t =
-        splits_.matters(std::max(root1_.value[k1_], top1_), std::max(root2_.value[k2_], top2_),
-                        root1_.crossed[k1_], root2_.crossed[k2_], wr_);
+        splits_.matters(std::max(index_.max1[a], top1_), std::max(index_.max2[a], top2_),
+                        trees_.cross1[a], trees_.cross2[a], wr_);
     if (t <= 0) return true;
     const double reach = (static_cast<double>(t) + 1.0) / scale_;
     const auto lo = std::lower_bound(g_.xs.begin(), g_.xs.end(), g_.at[a].x - reach);
@@ -266,6 +229,61 @@ class LocalCheck {
   }
 
  private:
+  bool is_root(VertexId v, int second) const { return second ? v >= m_ && v < 2 * m_ : v < m_; }
+
+  // The points below new edge e (id) in M1 (second: M2) become sources:
+  // its child end's subtree in the index. False when e is no parent edge.
+  bool below(const Edge& e, std::size_t id, bool second) {
+    const auto& pe = second ? trees_.pe2 : trees_.pe1;
+    const auto& up = second ? index_.up2 : index_.up1;
+    const VertexId c = pe[e.u] == id ? e.u : e.v;
+    if (pe[c] != id) return false;
+    std::vector<VertexId> stack{c};
+    while (!stack.empty()) {
+      const VertexId v = stack.back();
+      stack.pop_back();
+      if (!source_[v]) source_[v] = 1, sources_.push_back(v);
+      const auto [lo, hi] = trees_.around(v);
+      for (auto it = lo; it != hi; ++it) {
+        if (up[it->first] == v) stack.push_back(it->first);
+      }
+    }
+    return true;
+  }
+
+  // Point v's path to class 0 in M1 (second: M2), from the index.
+  PathMax root(VertexId v, bool second) const {
+    const VertexId child = second ? index_.arg2[v] : index_.arg1[v];
+    return {second ? index_.max2[v] : index_.max1[v], kNoId, child,
+            second ? trees_.cross2[v] : trees_.cross1[v]};
+  }
+
+  // The path from a to b: within a's side of class 0 when it reached b,
+  // else through class 0, where the two root paths meet and share no edge.
+  PathMax path(VertexId b, bool second) const {
+    const Local& l = second ? max2_ : max1_;
+    if (l.everything) return root(b, second);
+    if (l.reached(b)) return {l.value[b], l.arg[b], kNoVertex, l.crossed[b]};
+    const PathMax ra = root(a_, second), rb = root(b, second);
+    PathMax out = rb.value > ra.value ? rb : ra;
+    out.crossed = static_cast<Mask>(ra.crossed | rb.crossed);
+    return out;
+  }
+
+  // The forest edge a PathMax names (kNoId: an empty path).
+  std::size_t edge_of(const PathMax& q, bool second) const {
+    if (q.arg != kNoId || q.child == kNoVertex) return q.arg;
+    const auto& pe = second ? trees_.pe2 : trees_.pe1;
+    if (trees_.member[q.child]) return pe[q.child];
+    // An unchanged tree's edge: found by its ends (only when blamed).
+    const VertexId up = second ? index_.up2[q.child] : index_.up1[q.child];
+    for (std::size_t i = 0; i < forest_.size(); ++i) {
+      const Edge& e = forest_[i];
+      if ((e.u == q.child && e.v == up) || (e.v == q.child && e.u == up)) return i;
+    }
+    return kNoId;
+  }
+
   // The pair (a, b) of the current source; false when it fails whatever
   // the splits.
   bool pair(VertexId b, std::size_t& checked, std::vector<std::size_t>* blame) {
@@ -274,8 +292,7 @@ class LocalCheck {
     const Point pa = g_.at[a_], pb = g_.at[b];
     if (squared_distance(pa, pb) * scale2_ >= far2_) return true;
     if (b == a_ || (source_[b] && b < a_) || cf_loop(p_, a_, b)) return true;
-    const PathMax q1 = path_max(max1_, root1_, k1_, g_.mats.m1.klass[b]);
-    const PathMax q2 = path_max(max2_, root2_, k2_, g_.mats.m2.klass[b]);
+    const PathMax q1 = path(b, false), q2 = path(b, true);
     const Mask x1 = q1.crossed, x2 = q2.crossed;
     if (!x1 && !x2) return true;  // both paths avoid the new edges: certified as they were
     ++checked;
@@ -289,8 +306,8 @@ class LocalCheck {
     // The old splits beside the new edges are too heavy for this pair: the
     // edges that carry them may need new splits too.
     if (blame && w < a1 + a2) {
-      for (std::size_t id : {q1.arg, q2.arg}) {
-        if (id != GraphicForest::kNone) blame->push_back(id);
+      for (std::size_t id : {edge_of(q1, false), edge_of(q2, true)}) {
+        if (id != kNoId) blame->push_back(id);
       }
     }
     return false;
@@ -300,21 +317,21 @@ class LocalCheck {
   const CfLocalGeometry& g_;
   const std::vector<Edge>& forest_;
   const std::vector<std::int64_t>& w1_;
+  const std::vector<Mask>& bit_;
+  const CfLocalIndex& index_;
+  const CfTrees& trees_;
+  const std::size_t m_;
   const double scale_, scale2_;
   Splits splits_;
-  std::vector<std::int64_t> w2_, wr_;
-  GraphicForest f1_, f2_;
-  std::vector<Mask> bit_;
+  std::vector<std::int64_t> wr_;
+  Local max1_, max2_;
   std::vector<char> source_;
   std::vector<VertexId> sources_;
-  Maxima root1_, root2_, max1_, max2_;
-  std::vector<std::size_t> stack_;
-  std::int64_t top1_ = kEmpty, top2_ = kEmpty;
+  std::int64_t top1_ = kCfEmptyPath, top2_ = kCfEmptyPath;
   Mask all_ = 0;
   std::vector<std::uint32_t> done_;
   std::uint32_t tick_ = 0;
   VertexId a_ = 0;
-  std::size_t k1_ = 0, k2_ = 0;
   double far2_ = 0.0;
 };
 
@@ -323,11 +340,26 @@ class LocalCheck {
 bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& g,
                         const std::vector<Edge>& forest, std::vector<std::int64_t>& w1,
                         const std::vector<std::size_t>& fresh, double scale,
-                        std::size_t max_sources, std::size_t& checked,
-                        std::vector<std::size_t>* blame) {
-  const std::size_t k = fresh.size();
-  if (forest.size() + p.depots.size() != p.size() || k == 0 || k > kMaxFresh) return false;
-  LocalCheck check(p, g, forest, w1, scale, k);
+                        std::size_t max_sources, std::size_t& checked, CfLocalIndex& index,
+                        std::uint32_t changed_tree, std::vector<std::size_t>* blame) {
+  const std::size_t k = fresh.size(), m = p.depots.size();
+  if (forest.size() + m != p.size() || k == 0 || k > kMaxFresh) return false;
+  // The trees to index again: those of the new edges' ends (and the one
+  // the change took a point from); the others are as the index keeps them.
+  const bool all = !index.valid || index.tree.size() != p.size();
+  std::vector<char> in_tree(m, 0);
+  std::vector<Mask> bits(forest.size(), 0);
+  if (changed_tree < m) in_tree[changed_tree] = 1;
+  for (std::size_t i = 0; i < k; ++i) {
+    if (fresh[i] >= forest.size() || bits[fresh[i]]) return false;
+    bits[fresh[i]] = static_cast<Mask>(1u << i);
+    for (VertexId v : {forest[fresh[i]].u, forest[fresh[i]].v}) {
+      if (!all && index.tree[v] < m) in_tree[index.tree[v]] = 1;
+    }
+  }
+  CfTrees trees;
+  if (!cf_index_trees(p, forest, w1, bits, scale, in_tree, all, index, trees)) return false;
+  LocalCheck check(p, g, forest, w1, bits, scale, k, index, trees);
   if (!check.prepare(fresh, max_sources)) return false;
   for (VertexId a : check.sources()) {
     if (!check.source(a, checked, blame)) return false;
@@ -338,7 +370,9 @@ bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& g,
   if (!check.solve(target, alpha)) return false;
   for (std::size_t i = 0; i < k; ++i)
     w1[fresh[i]] = alpha[i];
-  return true;
+  // The changed trees indexed again with their new splits: the index of
+  // this forest (the caller records the forest's sums).
+  return cf_index_trees(p, forest, w1, {}, scale, in_tree, all, index, trees);
 }
 
 }  // namespace uavroute::detail

@@ -5,14 +5,13 @@
 #include <numeric>
 
 #include "core/cf_internal.hpp"
+#include "core/cf_local_trees.hpp"
 #include "core/constrained_forest.hpp"
 #include "core/geometry.hpp"
 
 namespace uavroute {
 
 namespace {
-
-using detail::cf_find;
 
 // The sources the local certificate may take (points below the new edge in
 // either tree) before the change counts as not local.
@@ -93,138 +92,6 @@ ConstrainedForest finish(const CfPoints& p, std::vector<Edge> edges, std::vector
   }
   detail::cf_assign_terminals(p, f);
   return f;
-}
-
-// The vertices reached from `from` over the forest `edges` without passing
-// through a vertex whose `label` is set, each labelled `mark` (a piece of a
-// tree that lost a vertex: O(its size), from the CSR adjacency `start`,
-// `item`).
-std::vector<VertexId> piece_of(const std::vector<std::size_t>& start,
-                               const std::vector<VertexId>& item, VertexId from,
-                               std::vector<int>& label, int mark) {
-  std::vector<VertexId> members{from};
-  label[from] = mark;
-  for (std::size_t i = 0; i < members.size(); ++i) {
-    const VertexId v = members[i];
-    for (std::size_t t = start[v]; t < start[v + 1]; ++t) {
-      const VertexId w = item[t];
-      if (label[w] < 0) label[w] = mark, members.push_back(w);
-    }
-  }
-  return members;
-}
-
-// Whether candidate pair (a, b) is lighter than `best` (ties by
-// edge_less), skipping loops; best2 is best's squared length.
-void consider_pair(const CfPoints& p, VertexId a, VertexId b, Point pa, Point pb, Edge& best,
-                   double& best2) {
-  const double d2 = squared_distance(pa, pb);
-  if (best.u != kNoVertex && d2 > best2) return;
-  if (detail::cf_loop(p, a, b)) return;
-  const Edge e = make_edge(a, b, distance(pa, pb));
-  if (best.u == kNoVertex || edge_less(e, best)) best = e, best2 = d2;
-}
-
-// The lightest pair with one end in `from` and the other in `to` (ties by
-// edge_less): the edge that joins two pieces again. O(|from| · |to|).
-Edge lightest_between(const CfPoints& p, const std::vector<VertexId>& from,
-                      const std::vector<VertexId>& to) {
-  Edge best{kNoVertex, kNoVertex, 0.0};
-  double best2 = 0.0;
-  for (VertexId a : from) {
-    const Point pa = p.at(a);
-    for (VertexId b : to)
-      consider_pair(p, a, b, pa, p.at(b), best, best2);
-  }
-  return best;
-}
-
-// The lightest pair from `from` to a point with no label (of another
-// tree): from each point outwards in x order (g.by_x), stopping on either
-// side once the gap in x alone is longer than the best pair so far.
-Edge lightest_to_rest(const CfPoints& p, const detail::CfLocalGeometry& g,
-                      const std::vector<VertexId>& from, const std::vector<int>& label) {
-  Edge best{kNoVertex, kNoVertex, 0.0};
-  double best2 = 0.0;
-  std::vector<std::size_t> rank(from.size());
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    const Point pa = g.at[from[i]];
-    const auto at = std::lower_bound(g.xs.begin(), g.xs.end(), pa.x);
-    const auto mid = static_cast<std::size_t>(at - g.xs.begin());
-    auto far = [&](std::size_t k) {
-      const double dx = g.xs[k] - pa.x;
-      return best.u != kNoVertex && dx * dx > best2;
-    };
-    for (std::size_t k = mid; k < g.xs.size() && !far(k); ++k) {
-      const VertexId b = g.by_x[k];
-      if (label[b] < 0) consider_pair(p, from[i], b, pa, g.at[b], best, best2);
-    }
-    for (std::size_t k = mid; k-- > 0 && !far(k);) {
-      const VertexId b = g.by_x[k];
-      if (label[b] < 0) consider_pair(p, from[i], b, pa, g.at[b], best, best2);
-    }
-  }
-  return best;
-}
-
-// A removed vertex's tree in pieces (one per neighbour in `around`):
-// Kruskal over the pieces' lightest pairs, each piece also offered its
-// lightest pair to a point of another tree when it holds neither depot nor
-// terminal; a join is taken when the group it makes holds at most one
-// depot and one terminal and, if joined to another tree, neither. Returns
-// the joins (one fewer than the pieces when it succeeds). O(the tree's
-// size squared) besides the CSR adjacency, O(N).
-std::vector<Edge> rejoin(const CfPoints& p, const detail::CfLocalGeometry& g,
-                         const std::vector<Edge>& edges, const std::vector<VertexId>& around) {
-  const std::size_t m = p.depots.size(), d = around.size(), outside = d;
-  std::vector<std::size_t> start(p.size() + 1, 0);
-  for (const Edge& e : edges)
-    ++start[e.u + 1], ++start[e.v + 1];
-  for (std::size_t v = 0; v < p.size(); ++v)
-    start[v + 1] += start[v];
-  std::vector<VertexId> item(2 * edges.size());
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (const Edge& e : edges)
-    item[fill[e.u]++] = e.v, item[fill[e.v]++] = e.u;
-  std::vector<int> label(p.size(), -1);
-  std::vector<std::vector<VertexId>> piece;
-  std::vector<int> depots(d + 1, 0), terminals(d + 1, 0);
-  for (std::size_t i = 0; i < d; ++i) {
-    piece.push_back(piece_of(start, item, around[i], label, static_cast<int>(i)));
-    for (VertexId v : piece[i]) {
-      depots[i] += v < m ? 1 : 0;
-      terminals[i] += (v >= m && v < 2 * m) ? 1 : 0;
-    }
-  }
-  struct Join {
-    Edge e;
-    std::size_t a, b;
-  };
-  std::vector<Join> offers;
-  for (std::size_t i = 0; i < d; ++i) {
-    for (std::size_t j = i + 1; j < d; ++j)
-      offers.push_back({lightest_between(p, piece[i], piece[j]), i, j});
-    if (depots[i] == 0 && terminals[i] == 0)
-      offers.push_back({lightest_to_rest(p, g, piece[i], label), i, outside});
-  }
-  std::sort(offers.begin(), offers.end(),
-            [](const Join& x, const Join& y) { return edge_less(x.e, y.e); });
-  std::vector<std::size_t> group(d + 1);
-  std::iota(group.begin(), group.end(), std::size_t{0});
-  std::vector<char> attached(d + 1, 0);
-  attached[outside] = 1;
-  std::vector<Edge> out;
-  for (const Join& j : offers) {
-    if (j.e.u == kNoVertex) continue;
-    const std::size_t a = cf_find(group, j.a), b = cf_find(group, j.b);
-    if (a == b || (attached[a] && attached[b])) continue;
-    const int dep = depots[a] + depots[b], term = terminals[a] + terminals[b];
-    if (dep > 1 || term > 1 || ((attached[a] || attached[b]) && dep + term > 0)) continue;
-    group[a] = b;
-    depots[b] = dep, terminals[b] = term, attached[b] = attached[a] || attached[b];
-    out.push_back(j.e);
-  }
-  return out;
 }
 
 // x, hung from its nearest point (the last of `edges`), may be a better
@@ -309,10 +176,11 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, const std::vec
 // certificate of its own set of free edges.
 bool certify(const CfPoints& p, const detail::CfLocalGeometry& g, const std::vector<Edge>& edges,
              std::vector<std::int64_t>& w1, std::vector<std::size_t> fresh, double scale,
-             std::size_t& checked) {
+             CfLocalIndex& index, std::uint32_t changed_tree, std::size_t& checked) {
   for (std::size_t round = 0; round < kFreeRounds; ++round) {
     std::vector<std::size_t> blame;
-    if (detail::cf_split_new_edges(p, g, edges, w1, fresh, scale, kMaxSources, checked, &blame)) {
+    if (detail::cf_split_new_edges(p, g, edges, w1, fresh, scale, kMaxSources, checked, index,
+                                   changed_tree, &blame)) {
       return true;
     }
     std::size_t grew = 0;
@@ -330,7 +198,8 @@ bool certify(const CfPoints& p, const detail::CfLocalGeometry& g, const std::vec
 // x a leaf, its edge lying on both its paths — and a swap means the leaf
 // was not even its tree's minimum).
 std::optional<ConstrainedForest> add_step(const CfPoints& p, VertexId x, std::vector<Edge> edges,
-                                          std::vector<std::int64_t> w1, double scale, CfStats& st) {
+                                          std::vector<std::int64_t> w1, double scale,
+                                          CfLocalIndex& index, CfStats& st) {
   // x's nearest points by squared distance, then in edge order.
   std::vector<std::pair<double, VertexId>> by_d2;
   by_d2.reserve(p.size());
@@ -348,7 +217,10 @@ std::optional<ConstrainedForest> add_step(const CfPoints& p, VertexId x, std::ve
   edges.push_back(near.front()), w1.push_back(0);
   const std::vector<std::size_t> at_x = hub_swaps(p, x, near, edges, w1);
   const detail::CfLocalGeometry geometry(p);
-  if (!certify(p, geometry, edges, w1, at_x, scale, st.pairs_checked)) return std::nullopt;
+  if (!certify(p, geometry, edges, w1, at_x, scale, index, CfLocalIndex::kNoTree,
+               st.pairs_checked)) {
+    return std::nullopt;
+  }
   st.local = at_x.size() == 1 ? CfLocal::leaf_added : CfLocal::hub_added;
   return finish(p, std::move(edges), std::move(w1), scale);
 }
@@ -359,14 +231,42 @@ std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points
                                                           const ConstrainedForest& before,
                                                           const std::vector<VertexId>& previous_of,
                                                           CfStats* stats) {
+  CfLocalIndex index;  // none kept: every tree is indexed
+  return constrained_forest_local(points, before, previous_of, index, stats);
+}
+
+std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points,
+                                                          const ConstrainedForest& before,
+                                                          const std::vector<VertexId>& previous_of,
+                                                          CfLocalIndex& index, CfStats* stats) {
   detail::check_cf_points(points);
   CfStats local;
   CfStats& st = stats ? *stats : local;
   st = {};
+  const bool kept = index.indexes(before, before.edges.size() + points.depots.size());
+  index.valid = false;  // until the step has indexed its forest
   const double scale = cf_scale(points);
   if (scale != before.scale) return std::nullopt;  // every integer weight changes
   const auto change = one_destination(points, before, previous_of);
   if (!change) return std::nullopt;
+  // The kept index in the new numbering; the tree the removed point was in
+  // is indexed again with the trees of the new edges.
+  std::uint32_t changed_tree = CfLocalIndex::kNoTree;
+  if (kept) {
+    if (!change->insert) changed_tree = index.tree[change->vertex];
+    index.valid = true;
+    detail::cf_renumber_index(index, change->now_of, change->insert ? change->vertex : kNoVertex,
+                              points.size());
+  }
+  auto done = [&](std::optional<ConstrainedForest> f) {
+    if (f && index.valid) {
+      index.units = f->units;
+      index.edges = f->edges.size();
+    } else {
+      index.valid = false;
+    }
+    return f;
+  };
   // The previous edges in the new numbering, with their splits.
   std::vector<Edge> edges;
   std::vector<std::int64_t> w1;
@@ -380,26 +280,32 @@ std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points
     }
     edges.push_back(Edge{a, b, e.w}), w1.push_back(before.w1[i]);
   }
-  if (change->insert) return add_step(points, change->vertex, edges, w1, scale, st);
+  if (change->insert) return done(add_step(points, change->vertex, edges, w1, scale, index, st));
   if (around.size() == 1) {
-    // A leaf removed: every remaining pair keeps its paths and splits.
+    // A leaf removed: every remaining pair keeps its paths and splits; its
+    // tree is indexed again without it.
+    std::vector<char> in_tree(points.depots.size(), 0);
+    if (changed_tree < in_tree.size()) in_tree[changed_tree] = 1;
+    detail::CfTrees trees;
+    detail::cf_index_trees(points, edges, w1, {}, scale, in_tree, !kept, index, trees);
     st.local = CfLocal::leaf_removed;
-    return finish(points, std::move(edges), std::move(w1), scale);
+    return done(finish(points, std::move(edges), std::move(w1), scale));
   }
   // Its tree falls in pieces, joined again by their lightest pairs.
   const detail::CfLocalGeometry geometry(points);
-  const std::vector<Edge> joins = rejoin(points, geometry, edges, around);
-  if (joins.size() + 1 != around.size() || joins.size() > kMaxFree) return std::nullopt;
+  const std::vector<Edge> joins = detail::cf_rejoin(points, geometry, edges, around);
+  if (joins.size() + 1 != around.size() || joins.size() > kMaxFree) return done(std::nullopt);
   std::vector<std::size_t> at_joins;
   for (const Edge& e : joins) {
     at_joins.push_back(edges.size());
     edges.push_back(e), w1.push_back(0);
   }
-  if (!certify(points, geometry, edges, w1, at_joins, scale, st.pairs_checked)) {
-    return std::nullopt;
+  if (!certify(points, geometry, edges, w1, at_joins, scale, index, changed_tree,
+               st.pairs_checked)) {
+    return done(std::nullopt);
   }
   st.local = CfLocal::reconnected;
-  return finish(points, std::move(edges), std::move(w1), scale);
+  return done(finish(points, std::move(edges), std::move(w1), scale));
 }
 
 }  // namespace uavroute

@@ -84,21 +84,23 @@ void LandingForest::update(LandingInstance next, CfStats* stats) {
   if (next.points.depots.empty()) {
     instance_ = std::move(next);
     forest_ = {};
+    index_ = {};
     return;
   }
   if (empty()) {
     forest_ = constrained_forest(next.points, {}, stats);
+    index_ = {};
     ++counts_.solved;
   } else {
     // One destination added or removed: the local step, proven on the pairs
     // it can affect; anything else (or a step it cannot prove): the repair.
     const std::vector<VertexId> previous = previous_points(instance_, next);
-    if (auto f = constrained_forest_local(next.points, forest_, previous, stats)) {
+    if (auto f = constrained_forest_local(next.points, forest_, previous, index_, stats)) {
       const ConstrainedForest old = std::move(forest_);
       forest_ = std::move(*f);
       note_touched(old, instance_.points.size(), previous);
       ++counts_.local;
-    } else if (one_added(instance_, next, previous)) {
+    } else if (one_added(instance_, next, previous)) {  // index_ invalid: the step gave up
       // The repair would keep every edge and hang the destination from its
       // nearest point, which the local step has just failed to prove; it
       // then nearly always solves again (docs/incremental.md): solve now.

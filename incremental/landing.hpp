@@ -22,6 +22,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/cf_local_index.hpp"
 #include "core/constrained_forest.hpp"
 #include "core/problem.hpp"
 #include "core/types.hpp"
@@ -80,6 +81,7 @@ class LandingForest {
   /// Replaces the held forest (verify's rebuilt one).
   void replace(ConstrainedForest forest) {
     forest_ = std::move(forest);
+    index_ = {};
     flown_.clear();
     ++generation_;
   }
@@ -95,6 +97,9 @@ class LandingForest {
   /// landing_adjacency of the held forest, kept until the forest changes.
   const ForestAdjacency& adjacency() const;
   const LandingCounts& counts() const { return counts_; }
+  /// The indexed trees kept with the forest for the local step (valid only
+  /// after a local step; the tests compare it with cf_local_index).
+  const CfLocalIndex& local_index() const { return index_; }
 
   const LandingInstance& instance() const { return instance_; }
   const ConstrainedForest& forest() const { return forest_; }
@@ -107,6 +112,7 @@ class LandingForest {
  private:
   LandingInstance instance_;
   ConstrainedForest forest_;
+  CfLocalIndex index_;                // of forest_ when valid (kept by the local step)
   std::vector<TreeSignature> flown_;  // per depot, as of the last stale_routes
   LandingCounts counts_;
   // Bumped whenever the instance or the forest changes; what is derived

@@ -12,6 +12,7 @@
 #include <numeric>
 #include <random>
 
+#include "core/cf_local_index.hpp"
 #include "core/constrained_forest.hpp"
 #include "incremental/legs.hpp"
 #include "incremental/mission.hpp"
@@ -92,6 +93,7 @@ TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landi
     p.destinations.push_back({-1.0, -1.0});
     p.destinations.push_back({side + 1.0, side + 1.0});
     ConstrainedForest f = constrained_forest(p);
+    CfLocalIndex index;  // kept across the steps, as a mission keeps it
     for (int step = 0; step < 120; ++step) {
       std::vector<VertexId> prev;
       if (step % 2 == 0) {
@@ -108,11 +110,22 @@ TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landi
           j = rng() % (p.destinations.size() - 2) + 2;
         prev = remove_one(p, j);
       }
-      CfStats st;
+      CfStats st, kept_st;
       const auto local = constrained_forest_local(p, f, prev, &st);
+      // With the index kept from the previous step (rebuilt when the last
+      // step gave up): the same step, the same forest and splits, and the
+      // kept index the one built afresh for the new forest.
+      const auto kept = constrained_forest_local(p, f, prev, index, &kept_st);
       const ConstrainedForest full = constrained_forest(p);
+      INFO("seed " << seed << " step " << step);
+      REQUIRE(kept.has_value() == local.has_value());
+      REQUIRE(index.valid == local.has_value());
       if (local) {
-        INFO("seed " << seed << " step " << step);
+        REQUIRE(kept_st.local == st.local);
+        REQUIRE(kept->units == local->units);
+        REQUIRE(kept->w1 == local->w1);
+        REQUIRE(kept->edges == local->edges);
+        REQUIRE(index == cf_local_index(p, *kept));
         REQUIRE(st.local != CfLocal::none);
         REQUIRE(local->units == full.units);
         REQUIRE(check_constrained_forest(p, *local).ok);
@@ -160,7 +173,7 @@ TEST_CASE("landing mission: hubs removed and points added between others, verifi
   c.destinations.push_back({"corner0", {-10.0, -10.0}});
   c.destinations.push_back({"corner1", {2010.0, 2010.0}});
   m.apply(c);
-  int next = 0;
+  int next = 0, indexed = 0;
   for (int step = 0; step < 60; ++step) {
     const LandingInstance& inst = m.landing_forest().instance();
     const ConstrainedForest& f = m.landing_forest().forest();
@@ -186,11 +199,18 @@ TEST_CASE("landing mission: hubs removed and points added between others, verifi
       }
       if (!id.empty()) m.remove_destinations({id});
     }
+    // The indexed trees the local step keeps are the ones built afresh.
+    const LandingForest& lf = m.landing_forest();
+    if (lf.local_index().valid) {
+      ++indexed;
+      REQUIRE(lf.local_index() == cf_local_index(lf.instance().points, lf.forest()));
+    }
     const VerifyReport r = m.verify();
     INFO(r.detail);
     REQUIRE(r.ok);
     REQUIRE_FALSE(r.replaced);
   }
+  CHECK(indexed > 0);
   CHECK(m.landing_forest().counts().local > 0);
   CHECK(m.landing_forest().counts().repaired > 0);
 }
