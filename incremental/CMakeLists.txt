@@ -11,6 +11,7 @@ add_library(uavroute_incremental STATIC
   ct_forest.cpp
   forest_remove.cpp
   landing.cpp
+  landing_order.cpp
   mission.cpp
   mission_cap.cpp
   mission_landing.cpp

@@ -269,9 +269,13 @@ ForestAdjacency landing_adjacency(const CfPoints& points, const ConstrainedFores
   for (std::size_t v = 0; v < points.size(); ++v)
     adj.start[v + 1] += adj.start[v];
   adj.item.resize(2 * forest.edges.size());
+  adj.edge.resize(2 * forest.edges.size());
   std::vector<std::size_t> fill(adj.start.begin(), adj.start.end() - 1);
-  for (const Edge& e : forest.edges)
-    adj.item[fill[e.u]++] = e.v, adj.item[fill[e.v]++] = e.u;
+  for (std::size_t i = 0; i < forest.edges.size(); ++i) {
+    const Edge& e = forest.edges[i];
+    adj.edge[fill[e.u]] = i, adj.item[fill[e.u]++] = e.v;
+    adj.edge[fill[e.v]] = i, adj.item[fill[e.v]++] = e.u;
+  }
   return adj;
 }
 
@@ -338,14 +342,6 @@ Route tree_route(const Uav& uav, const CfPoints& points, const ConstrainedForest
 Route landing_route(const Uav& uav, const CfPoints& points, const ConstrainedForest& forest,
                     const ForestAdjacency& adjacency, std::size_t depot) {
   return tree_route(uav, points, forest, adjacency, depot, true);
-}
-
-Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
-                    const ForestAdjacency& adjacency, std::size_t depot) {
-  Route r = tree_route(Uav{}, points, forest, adjacency, depot, false);
-  r.legs.clear();
-  r.length = 0.0;
-  return r;
 }
 
 void refly_fallback(MvaRoute& route, std::vector<VertexId> seq, const std::vector<Point>& at,

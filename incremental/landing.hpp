@@ -60,10 +60,12 @@ struct TreeSignature {
 };
 
 /// A forest's adjacency, flat (CSR): vertex v's neighbours are
-/// item[start[v] .. start[v + 1]).
+/// item[start[v] .. start[v + 1]), in the forest's edge order, and
+/// edge[t] is the forest edge to item[t].
 struct ForestAdjacency {
   std::vector<std::size_t> start;
   std::vector<VertexId> item;
+  std::vector<std::size_t> edge;
   const VertexId* begin(VertexId v) const { return item.data() + start[v]; }
   const VertexId* end(VertexId v) const { return item.data() + start[v + 1]; }
 };
@@ -148,7 +150,9 @@ std::vector<Route> landing_routes(const Problem& problem, const ConstrainedFores
 Route landing_route(const Uav& uav, const CfPoints& points, const ConstrainedForest& forest,
                     const ForestAdjacency& adjacency, std::size_t depot);
 /// CF's route of depot `depot` as landing_route walks it — its order
-/// (destination indices of the instance) and its terminal — not flown.
+/// (destination indices of the instance) and its terminal — not flown:
+/// the walk of core's cf_routes done on the tree's own vertices, O(T log T)
+/// for a tree of T points (incremental/landing_order.cpp).
 Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
                     const ForestAdjacency& adjacency, std::size_t depot);
 /// Brings `route`, the UAV's fallback as last flown, to the order `seq`

@@ -216,38 +216,46 @@ TEST_CASE("landing mission: hubs removed and points added between others, verifi
 }
 
 TEST_CASE("landing_route: one tree flown alone is its route in the whole forest", "[landing]") {
-  // Three UAVs, their sites and destinations: each UAV's route flown from
-  // its tree alone (what a change re-flies) against CF's routes of all.
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> coord(0.0, 1500.0);
-  Problem problem;
-  CfPoints points;
-  for (int i = 0; i < 3; ++i) {
-    Uav u;
-    u.id = "u" + std::to_string(i);
-    u.pose = {coord(rng), coord(rng), 0.3 * i};
-    u.turn_radius = 20.0 + 5.0 * i;
-    problem.uavs.push_back(u);
-    points.depots.push_back(u.pose.point());
-    const Point site{coord(rng), coord(rng)};
-    problem.terminals.push_back({"t" + std::to_string(i), site});
-    points.terminals.push_back(site);
-  }
-  for (int i = 0; i < 60; ++i) {
-    const Point at{coord(rng), coord(rng)};
-    problem.destinations.push_back({"d" + std::to_string(i), at, 1});
-    points.destinations.push_back(at);
-  }
-  const ConstrainedForest forest = constrained_forest(points);
-  const std::vector<Route> all = landing_routes(problem, forest);
-  const auto adjacency = landing_adjacency(points, forest);
-  for (std::size_t d = 0; d < problem.uavs.size(); ++d) {
-    const Route one = landing_route(problem.uavs[d], points, forest, adjacency, d);
-    CHECK(one.sequence == all[d].sequence);
-    CHECK(one.length == all[d].length);
-    REQUIRE(one.legs.size() == all[d].legs.size());
-    for (std::size_t i = 0; i < one.legs.size(); ++i)
-      CHECK(one.legs[i].to == all[d].legs[i].to);
+  // UAVs, their sites and destinations: each UAV's route flown from its
+  // tree alone (what a change re-flies), and its order walked on the tree
+  // alone (landing_order), against CF's routes of all.
+  for (unsigned seed : {5u, 6u, 7u, 8u}) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> coord(0.0, 1500.0);
+    const int uavs = static_cast<int>(seed) - 2, n = 60 + 40 * (static_cast<int>(seed) - 5);
+    Problem problem;
+    CfPoints points;
+    for (int i = 0; i < uavs; ++i) {
+      Uav u;
+      u.id = "u" + std::to_string(i);
+      u.pose = {coord(rng), coord(rng), 0.3 * i};
+      u.turn_radius = 20.0 + 5.0 * i;
+      problem.uavs.push_back(u);
+      points.depots.push_back(u.pose.point());
+      const Point site{coord(rng), coord(rng)};
+      problem.terminals.push_back({"t" + std::to_string(i), site});
+      points.terminals.push_back(site);
+    }
+    for (int i = 0; i < n; ++i) {
+      const Point at{coord(rng), coord(rng)};
+      problem.destinations.push_back({"d" + std::to_string(i), at, 1});
+      points.destinations.push_back(at);
+    }
+    const ConstrainedForest forest = constrained_forest(points);
+    const std::vector<Route> all = landing_routes(problem, forest);
+    const auto adjacency = landing_adjacency(points, forest);
+    for (std::size_t d = 0; d < problem.uavs.size(); ++d) {
+      INFO("seed " << seed << " depot " << d);
+      const Route one = landing_route(problem.uavs[d], points, forest, adjacency, d);
+      CHECK(one.sequence == all[d].sequence);
+      CHECK(one.length == all[d].length);
+      REQUIRE(one.legs.size() == all[d].legs.size());
+      for (std::size_t i = 0; i < one.legs.size(); ++i)
+        CHECK(one.legs[i].to == all[d].legs[i].to);
+      const Route order = landing_order(points, forest, adjacency, d);
+      CHECK(order.sequence == all[d].sequence);
+      CHECK(order.terminal == all[d].terminal);
+    }
   }
 }
 
