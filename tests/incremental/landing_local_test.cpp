@@ -264,7 +264,8 @@ TEST_CASE("landing mission: the instance kept change by change is the one rebuil
   // A long stream on a small mission — destinations added, cancelled and
   // visited, UAVs re-anchored, sites added and removed, a restart — so that
   // the vertices are also renumbered (a compaction): after every change the
-  // certificate's instance equals the one built afresh from the mission.
+  // certificate's instance equals the one built afresh from the mission,
+  // and verify holds (every re-flown fallback equals a fresh flight).
   Mission::Options options;
   options.landing_anchor_slack = 0.0;
   Mission m(options);
@@ -296,11 +297,13 @@ TEST_CASE("landing mission: the instance kept change by change is the one rebuil
     layout = m.plan_job().layout;
     INFO("step " << step);
     REQUIRE(m.landing_forest().instance() == m.landing_instance_rebuilt());
-    if (step % 500 == 499) {
-      const VerifyReport v = m.verify();
-      INFO(v.detail);
-      REQUIRE(v.ok);
-    }
+    // The fallbacks re-flown where their trees changed against CF's routes
+    // flown afresh (verify compares every UAV's order and length), and the
+    // rest of verify, after every change.
+    const VerifyReport v = m.verify();
+    INFO(v.detail);
+    REQUIRE(v.mva_cache_match);
+    REQUIRE(v.ok);
   }
   CHECK(renumbered);  // the vertices were renumbered on the way
 }
