@@ -140,6 +140,8 @@ endif()
 add_test(NAME cli.python_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/python_install_test.sh
   $<TARGET_FILE:uavrouted> ${UAVROUTE_PYTHON} ${PROJECT_SOURCE_DIR}/clients/python
   ${PROJECT_SOURCE_DIR}/README.md)
+add_test(NAME python.scenarios COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scenarios_test.sh
+  ${UAVROUTE_PYTHON} ${PROJECT_SOURCE_DIR})
 add_test(NAME python.client COMMAND ${UAVROUTE_PYTHON}
   ${CMAKE_CURRENT_SOURCE_DIR}/server/python_client_test.py $<TARGET_FILE:uavrouted>
   ${PROJECT_SOURCE_DIR}/clients/python $<TARGET_FILE:make_test_certificate>)

@@ -7,16 +7,14 @@ poses and the destinations they visit. Deterministic (fixed seed).
 
     python3 clients/python/make_demo.py > scenarios/demo.jsonl
 """
-import json
 import math
 import random
 
+from demo_scenario import Scenario
+
 rng = random.Random(2026)
-lines = []
-
-
-def emit(t, method, params):
-    lines.append({"t": round(t, 1), "method": method, "params": params})
+scenario = Scenario(rng)
+emit = scenario.emit
 
 
 uavs = [
@@ -42,18 +40,5 @@ for step in range(300):
         emit(t, "destinations.remove", {"ids": [gone["id"]]})
     if step % 10 == 5:
         uid = uavs[(step // 10) % 4]["id"]
-        visited = []
-        if live and rng.random() < 0.7:
-            v = live.pop(rng.randrange(len(live)))
-            heading = math.atan2(v["y"] - pose[uid][1], v["x"] - pose[uid][0])
-            pose[uid] = [v["x"], v["y"], heading]
-            visited = [v["id"]]
-        else:
-            pose[uid][0] += 40 * math.cos(pose[uid][2])
-            pose[uid][1] += 40 * math.sin(pose[uid][2])
-        emit(t, "uavs.update", {"uav": {"id": uid, "x": round(pose[uid][0], 1),
-                                        "y": round(pose[uid][1], 1),
-                                        "heading": round(pose[uid][2], 4)},
-                                "visited": visited})
-for line in lines:
-    print(json.dumps(line, separators=(",", ":")))
+        scenario.pose_report(t, uid, pose, live, 0.7)
+scenario.print()
