@@ -16,6 +16,7 @@
 #include "core/constrained_forest.hpp"
 #include "incremental/legs.hpp"
 #include "incremental/mission.hpp"
+#include "tests/core/cf_index_oracle.hpp"
 
 using namespace uavroute;
 
@@ -87,11 +88,11 @@ TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landi
       p.depots.push_back({c(rng), c(rng)});
       p.terminals.push_back({c(rng), c(rng)});
     }
-    for (std::size_t i = 0; i < n; ++i)
-      p.destinations.push_back({c(rng), c(rng)});
-    // The corners hold the bounding box (and so the integer scale) fixed.
+    // The corners (destinations 0 and 1, never removed) fix the box and so the scale.
     p.destinations.push_back({-1.0, -1.0});
     p.destinations.push_back({side + 1.0, side + 1.0});
+    for (std::size_t i = 0; i < n; ++i)
+      p.destinations.push_back({c(rng), c(rng)});
     ConstrainedForest f = constrained_forest(p);
     CfLocalIndex index;  // kept across the steps, as a mission keeps it
     for (int step = 0; step < 120; ++step) {
@@ -126,6 +127,7 @@ TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landi
         REQUIRE(kept->w1 == local->w1);
         REQUIRE(kept->edges == local->edges);
         REQUIRE(index == cf_local_index(p, *kept));
+        cf_test::require_index_of(p, *kept, index);
         REQUIRE(st.local != CfLocal::none);
         REQUIRE(local->units == full.units);
         REQUIRE(check_constrained_forest(p, *local).ok);
