@@ -2,6 +2,7 @@
 // repaired where the change happened and certified against the pairs the
 // change can have affected (docs/incremental.md, "The local certificate").
 #include <algorithm>
+#include <exception>
 #include <numeric>
 
 #include "core/cf_internal.hpp"
@@ -245,6 +246,14 @@ std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points
   st = {};
   const bool kept = index.indexes(before, before.edges.size() + points.depots.size());
   index.valid = false;  // until the step has indexed its forest
+  // Whatever throws midway (memory) leaves the index marked unusable.
+  struct InvalidOnThrow {
+    CfLocalIndex& index;
+    int was = std::uncaught_exceptions();
+    ~InvalidOnThrow() {
+      if (std::uncaught_exceptions() > was) index.valid = false;
+    }
+  } guard{index};
   const double scale = cf_scale(points);
   if (scale != before.scale) return std::nullopt;  // every integer weight changes
   const auto change = one_destination(points, before, previous_of);
@@ -254,9 +263,9 @@ std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points
   std::uint32_t changed_tree = CfLocalIndex::kNoTree;
   if (kept) {
     if (!change->insert) changed_tree = index.tree[change->vertex];
-    index.valid = true;
     detail::cf_renumber_index(index, change->now_of, change->insert ? change->vertex : kNoVertex,
                               points.size());
+    index.valid = true;  // renumbered: the untouched trees' entries hold
   }
   auto done = [&](std::optional<ConstrainedForest> f) {
     if (f && index.valid) {

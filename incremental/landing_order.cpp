@@ -33,7 +33,6 @@ Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
   // As core's route_through_tree: parents from the depot (to find the
   // terminal and the path to it), the points in the order they are taken.
   std::vector<VertexId> parent(n, kNoVertex), members;
-  std::vector<std::size_t> parent_edge(n, 0);
   std::vector<char> seen(n, 0), on_path(n, 0);  // on_path[v]: v's parent edge
   std::vector<VertexId> stack{0};
   seen[0] = 1;
@@ -44,9 +43,9 @@ Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
     members.push_back(v);
     if (at[v] >= m && at[v] < 2 * m) term = v;
     for (std::size_t t = start[v]; t < start[v + 1]; ++t) {
-      const auto [w, id] = item[t];
+      const VertexId w = item[t].first;
       if (seen[w]) continue;
-      seen[w] = 1, parent[w] = v, parent_edge[w] = id;
+      seen[w] = 1, parent[w] = v;
       stack.push_back(w);
     }
   }
