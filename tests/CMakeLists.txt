@@ -45,6 +45,7 @@ add_executable(uavroute_tests
   incremental/landing_fleet_test.cpp
   incremental/landing_test.cpp
   incremental/landing_local_test.cpp
+  incremental/landing_stream_test.cpp
   incremental/mission_cap_test.cpp
   incremental/ct_cap_test.cpp
   incremental/mission_test.cpp

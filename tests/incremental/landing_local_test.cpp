@@ -17,30 +17,12 @@
 #include "incremental/legs.hpp"
 #include "incremental/mission.hpp"
 #include "tests/core/cf_index_oracle.hpp"
+#include "tests/incremental/landing_fixture.hpp"
 
 using namespace uavroute;
+using namespace uavroute::landing_test;
 
 namespace {
-
-// A landing mission's create: `uavs` UAVs of turn radius `radius`, as many
-// sites and a spare one at the centre, `n` destinations, all uniform in a
-// square of side `side`.
-CreateMission landing_create(std::mt19937& rng, int uavs, double side, double radius, int n) {
-  CreateMission c;
-  std::uniform_real_distribution<double> coord(0.0, side);
-  for (int i = 0; i < uavs; ++i) {
-    Uav u;
-    u.id = "u" + std::to_string(i);
-    u.pose = {coord(rng), coord(rng), 0.0};
-    u.turn_radius = radius;
-    c.uavs.push_back(u);
-    c.terminals.push_back({"t" + std::to_string(i), {coord(rng), coord(rng)}});
-  }
-  c.terminals.push_back({"spare", {side / 2.0, side / 2.0}});
-  for (int i = 0; i < n; ++i)
-    c.destinations.push_back({"d" + std::to_string(i), {coord(rng), coord(rng)}});
-  return c;
-}
 
 struct Stream {
   CfPoints points;
@@ -259,55 +241,6 @@ TEST_CASE("landing_route: one tree flown alone is its route in the whole forest"
       CHECK(order.terminal == all[d].terminal);
     }
   }
-}
-
-TEST_CASE("landing mission: the instance kept change by change is the one rebuilt from the state",
-          "[landing]") {
-  // A long stream on a small mission — destinations added, cancelled and
-  // visited, UAVs re-anchored, sites added and removed, a restart — so that
-  // the vertices are also renumbered (a compaction): after every change the
-  // certificate's instance equals the one built afresh from the mission,
-  // and verify holds (every re-flown fallback equals a fresh flight).
-  Mission::Options options;
-  options.landing_anchor_slack = 0.0;
-  Mission m(options);
-  std::mt19937 rng(33);
-  CreateMission c = landing_create(rng, 3, 1000.0, 15.0, 30);
-  std::uniform_real_distribution<double> coord(0.0, 1000.0);
-  m.apply(c);
-  std::uint64_t layout = m.plan_job().layout;
-  bool renumbered = false;
-  int next = 0;
-  for (int step = 0; step < 6000; ++step) {
-    const std::vector<MissionRoute> routes = m.routes();
-    const MissionRoute& r = routes[rng() % routes.size()];
-    const int kind = static_cast<int>(rng() % 10);
-    if (kind <= 3 || m.destination_count() < 10) {
-      m.add_destinations({{"n" + std::to_string(next++), {coord(rng), coord(rng)}}});
-    } else if (kind <= 7 && !r.sequence.empty()) {
-      m.remove_destinations({r.sequence[rng() % r.sequence.size()]});
-    } else if (kind == 8) {
-      std::vector<std::string> visited;
-      if (!r.sequence.empty()) visited.push_back(r.sequence.front());
-      m.update_uav(r.uav, {coord(rng), coord(rng), 0.5}, visited);
-    } else if (m.free_terminals() > 0) {
-      m.remove_terminals({r.end});
-      m.add_terminals({{"s" + std::to_string(next++), {coord(rng), coord(rng)}}});
-    }
-    if (step == 3000) m = Mission::restore(m.snapshot(), options);
-    renumbered = renumbered || m.plan_job().layout > layout;
-    layout = m.plan_job().layout;
-    INFO("step " << step);
-    REQUIRE(m.landing_forest().instance() == m.landing_instance_rebuilt());
-    // The fallbacks re-flown where their trees changed against CF's routes
-    // flown afresh (verify compares every UAV's order and length), and the
-    // rest of verify, after every change.
-    const VerifyReport v = m.verify();
-    INFO(v.detail);
-    REQUIRE(v.mva_cache_match);
-    REQUIRE(v.ok);
-  }
-  CHECK(renumbered);  // the vertices were renumbered on the way
 }
 
 TEST_CASE("refly_fallback: a changed order flown again is the order flown afresh", "[landing]") {
