@@ -344,7 +344,8 @@ ChangeResult Mission::apply_plan(const PlanJob& job,
 
 ChangeResult Mission::improve(double budget_ms, int headings) {
   const PlanJob job = plan_job();
-  if (job.destinations.empty()) return {version_, {}};
+  // No budget, no search (the search reads 0 s as no deadline at all).
+  if (job.destinations.empty() || !(budget_ms > 0)) return {version_, {}};
   PlanSearchOptions o;
   o.seconds = budget_ms / 1000.0;
   o.headings = headings;

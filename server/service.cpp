@@ -149,7 +149,10 @@ json Service::list(const json& p, const std::shared_ptr<Subscriber>&) {
                    {"cost", e->mission.objective_cost()},
                    {"lower_bound", e->mission.lower_bound()}});
       if (e->mission.origin()) item["frame"] = "wgs84";
-      if (e->mission.max_uavs()) item["max_uavs"] = *e->mission.max_uavs();
+      if (e->mission.max_uavs()) {
+        item["max_uavs"] = *e->mission.max_uavs();
+        item["flying"] = e->mission.flying();
+      }
     } else {
       item["state"] = e->state == State::restoring ? "restoring" : "unavailable";
       if (!e->problem.empty()) item["problem"] = e->problem;

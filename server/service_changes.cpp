@@ -25,6 +25,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 bool is_noop(const Command& c) {
   if (const auto* a = std::get_if<AddDestinations>(&c)) return a->destinations.empty();
   if (const auto* r = std::get_if<RemoveDestinations>(&c)) return r->ids.empty();
+  if (const auto* a = std::get_if<AddTerminals>(&c)) return a->terminals.empty();
+  if (const auto* r = std::get_if<RemoveTerminals>(&c)) return r->ids.empty();
   return false;
 }
 

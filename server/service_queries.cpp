@@ -98,11 +98,25 @@ json Service::verify(const json& p, const std::shared_ptr<Subscriber>&) {
   const EntryPtr e = find_entry(name);
   std::lock_guard<std::mutex> lock(e->lock);
   check_live(*e, name);
+  // A replacement below is published under a version of its own.
+  if (!reserve_for_improvement(*e)) {
+    throw ProtocolError(kStorageFailure, "", "the store could not reserve a version");
+  }
   const VerifyReport report = e->mission.verify();
   if (!report.ok) {
     // Never kept silently: the rebuilt state has replaced the incremental one.
     spdlog::error("mission '{}' failed verification ({}); the rebuilt state replaced it", name,
                   report.detail);
+  }
+  if (report.replaced) {
+    // Other routes: a new version (within the reserved ones, so a restart
+    // still publishes above it), told to the subscribers.
+    e->mission.raise_version(e->mission.version() + 1);
+    ChangeResult change{e->mission.version(), {}};
+    for (const MissionRoute& r : e->mission.routes())
+      change.changed_uavs.push_back(r.uav);
+    std::sort(change.changed_uavs.begin(), change.changed_uavs.end());
+    notify(*e, name, change);
   }
   json out = verify_to_json(report);
   out["mission"] = name;

@@ -66,6 +66,7 @@ add_executable(uavroute_tests
   server/formats_test.cpp
   server/geo_mission_test.cpp
   server/mission_map_test.cpp
+  server/version_log_test.cpp
 )
 target_link_libraries(uavroute_tests PRIVATE uavroute_core uavroute_incremental uavroute_server
   uavroute_net uavroute_oracles uavroute_source_root PkgConfig::GeographicLib

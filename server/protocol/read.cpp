@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/geometry.hpp"
+#include "core/limits.hpp"
 #include "server/protocol/errors.hpp"
 
 namespace uavroute::protocol {
@@ -133,9 +135,15 @@ std::vector<std::string> read_strings(const json& j, const std::string& where, c
 }
 
 Pose read_pose(const json& j, const std::string& where, bool heading_required) {
-  return {
-      read_number(j, where, "x"), read_number(j, where, "y"),
-      heading_required ? read_number(j, where, "heading") : read_number(j, where, "heading", 0.0)};
+  const double x = read_number(j, where, "x"), y = read_number(j, where, "y");
+  double heading =
+      heading_required ? read_number(j, where, "heading") : read_number(j, where, "heading", 0.0);
+  // Taken modulo 2π (docs/protocol.md): the engine sees [0, 2π) only, so a
+  // route flown from the raw angle and flown again from its arrival
+  // headings agree. Beyond the documented range it is left for validation
+  // to refuse by name.
+  if (std::fabs(heading) <= limits::kMaxHeading) heading = mod2pi(heading);
+  return {x, y, heading};
 }
 
 const json& read_object(const json& j, const std::string& where, const char* key) {

@@ -120,7 +120,10 @@ SalvageReport salvage_store(const std::string& dir) {
     for (const Intact& m : intact) {
       const MissionKey key = fresh.create(m.name, CreateMission{}, 0);
       fresh.compact(key, m.state);
-      fresh.reserve_versions(key, std::max(m.reserved, m.state.version));
+      // A restart publishes its restored routes as max(reserved, version) + 1
+      // without logging it; the salvaged state (rebuilt from a snapshot, so
+      // perhaps other routes) must be published above that number.
+      fresh.reserve_versions(key, std::max(m.reserved, m.state.version) + 1);
     }
   }
   const std::string copy = path.string() + ".damaged-" + utc_stamp();

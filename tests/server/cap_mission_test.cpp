@@ -59,7 +59,9 @@ TEST_CASE("capped mission over JSON-RPC: the cap is kept and shown", "[server][c
   CHECK(r["max_uavs"] == 2);
   CHECK(r["flying"].get<std::size_t>() == flying(r));
   CHECK(flying(r) <= 2);
-  CHECK(call(s, "mission.list", json::object())["result"]["missions"][0]["max_uavs"] == 2);
+  const json listed = call(s, "mission.list", json::object())["result"]["missions"][0];
+  CHECK(listed["max_uavs"] == 2);
+  CHECK(listed["flying"] == flying(r));  // as docs/protocol.md promises
   call(s, "destinations.add",
        {{"mission", "c"}, {"destinations", {{{"id", "far"}, {"x", 5000}, {"y", 5000}}}}});
   call(s, "uavs.remove", {{"mission", "c"}, {"id", "u0"}});
