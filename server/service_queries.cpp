@@ -98,10 +98,6 @@ json Service::verify(const json& p, const std::shared_ptr<Subscriber>&) {
   const EntryPtr e = find_entry(name);
   std::lock_guard<std::mutex> lock(e->lock);
   check_live(*e, name);
-  // A replacement below is published under a version of its own.
-  if (!reserve_for_improvement(*e)) {
-    throw ProtocolError(kStorageFailure, "", "the store could not reserve a version");
-  }
   const VerifyReport report = e->mission.verify();
   if (!report.ok) {
     // Never kept silently: the rebuilt state has replaced the incremental one.
@@ -109,8 +105,11 @@ json Service::verify(const json& p, const std::shared_ptr<Subscriber>&) {
                   report.detail);
   }
   if (report.replaced) {
-    // Other routes: a new version (within the reserved ones, so a restart
-    // still publishes above it), told to the subscribers.
+    // Other routes: a new version (within the reserved ones, so that a
+    // restart still publishes above it), told to the subscribers.
+    if (!reserve_for_improvement(*e)) {
+      spdlog::warn("mission '{}': the replacement's version could not be reserved", name);
+    }
     e->mission.raise_version(e->mission.version() + 1);
     ChangeResult change{e->mission.version(), {}};
     for (const MissionRoute& r : e->mission.routes())

@@ -231,8 +231,15 @@ TEST_CASE("store: a row that fails its checksum is refused, and salvage keeps th
   CHECK(fs::exists(report.damaged_copy));
   const std::map<std::string, json> after = restart(dir);
   CHECK(after.size() == 2);
-  CHECK(after.at("alpha") == before.at("alpha"));
-  CHECK(after.at("charlie") == before.at("charlie"));
+  for (const char* name : {"alpha", "charlie"}) {
+    INFO(name);
+    // The same state, published above the number the restart before the
+    // salvage served (the salvaged routes may differ from the replay's).
+    json a = after.at(name), b = before.at(name);
+    CHECK(a["version"].get<std::uint64_t>() > b["version"].get<std::uint64_t>());
+    a.erase("version"), b.erase("version");
+    CHECK(a == b);
+  }
   fs::remove_all(dir);
 }
 
