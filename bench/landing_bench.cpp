@@ -3,10 +3,10 @@
 // inside Mission, with CF's fallback routes and the plan's repair) against
 // a full CF solve of the same state, measured in the same run.
 //   build/bin/landing_bench [--destinations N] [--uavs M] [--changes C] [--repeat R]
-//                           [--anchor-slack F] [--trace]
+//                           [--seed S] [--anchor-slack F] [--trace]
 // Defaults: 1,000 destinations, 10 UAVs and 10 landing sites uniform in a
 // square of side 100·√N m; C = 60 changes, alternately a destination added
-// and one removed. Each run (R, default 3, one seed each) prints the median
+// and one removed. Each run (R, default 3, seeds S, S+1, …; S = 16) prints the median
 // and min–max of the per-change wall time (Mission::apply: validation,
 // the certificate, CF's fallback routes, the plan's repair), the median of
 // the certificate alone (a second LandingForest brought to the mission's
@@ -108,14 +108,19 @@ Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed, bool t
     }
     per_change.push_back(ms(t0));
     LandingInstance instance = mission.landing_forest().instance();
+    CfStats st;
     const auto t2 = Clock::now();
-    shadow.update(std::move(instance));
+    shadow.update(std::move(instance), &st);
     certificate.push_back(ms(t2));
     if (shadow.forest().units != mission.landing_forest().forest().units) std::abort();
     if (trace) {
       const LandingCounts& now = mission.landing_forest().counts();
-      std::printf("  change %zu: %.3f ms, certificate %.3f ms (%s)\n", k, per_change.back(),
-                  certificate.back(), now.local > local_before ? "local" : "full");
+      static const char* const kind[] = {"-", "leaf added", "hub added", "leaf removed",
+                                         "reconnected"};
+      std::printf("  change %zu: %.3f ms, certificate %.3f ms (%s: %s, %zu pairs checked)\n", k,
+                  per_change.back(), certificate.back(),
+                  now.local > local_before ? "local" : "full", kind[static_cast<int>(st.local)],
+                  st.pairs_checked);
     }
     if (k % 10 == 9) {
       const auto t1 = Clock::now();
@@ -140,7 +145,7 @@ Run run(std::size_t n, std::size_t m, std::size_t changes, unsigned seed, bool t
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::size_t n = 1000, m = 10, changes = 60, repeat = 3;
+  std::size_t n = 1000, m = 10, changes = 60, repeat = 3, first_seed = 16;
   bool trace = false;
   Mission::Options options;
   for (int i = 1; i < argc; ++i) {
@@ -164,6 +169,8 @@ int main(int argc, char** argv) {
       changes = v;
     else if (a == "--repeat")
       repeat = v;
+    else if (a == "--seed")
+      first_seed = v;
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
@@ -176,7 +183,7 @@ int main(int argc, char** argv) {
               "cert ms", "full CF ms", "ratio", "cert x", "local", "pose ms", "pose max", "anchor",
               "verify");
   for (std::size_t r = 0; r < repeat; ++r) {
-    const Run x = run(n, m, changes, static_cast<unsigned>(16 + r), trace, options);
+    const Run x = run(n, m, changes, static_cast<unsigned>(first_seed + r), trace, options);
     std::printf(
         "%-4zu %10.3f %8.3f-%-9.2f %8.3f %10.2f %7.1fx %7.1fx %3zu/%-3zu %9.3f %9.2f %3zu/%-3zu "
         "%s\n",

@@ -13,13 +13,6 @@
 
 namespace uavroute {
 
-Point CfPoints::at(VertexId v) const {
-  const std::size_t m = depots.size();
-  if (v < m) return depots[v];
-  if (v < 2 * m) return terminals[v - m];
-  return destinations[v - 2 * m];
-}
-
 std::int64_t cf_units(Point a, Point b, double scale) {
   return std::llround(std::sqrt(squared_distance(a, b)) * scale);
 }

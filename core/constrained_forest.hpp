@@ -62,7 +62,12 @@ struct CfPoints {
   std::vector<Point> terminals;  // as many as depots
   std::vector<Point> destinations;
   std::size_t size() const { return depots.size() + terminals.size() + destinations.size(); }
-  Point at(VertexId v) const;
+  Point at(VertexId v) const {
+    const std::size_t m = depots.size();
+    if (v < m) return depots[v];
+    if (v < 2 * m) return terminals[v - m];
+    return destinations[v - 2 * m];
+  }
 };
 
 struct ConstrainedForest {

@@ -77,19 +77,25 @@ std::optional<Change> one_destination(const CfPoints& points, const ConstrainedF
 // last: the sorted prefix is merged with the rest sorted, O(N + k log k).
 ConstrainedForest finish(const CfPoints& p, std::vector<Edge> edges, std::vector<std::int64_t> w1,
                          double scale) {
-  std::vector<std::size_t> order(edges.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
+  const std::size_t n = edges.size();
+  const auto sorted_end = static_cast<std::size_t>(
+      std::is_sorted_until(edges.begin(), edges.end(), edge_less) - edges.begin());
+  std::vector<std::size_t> tail(n - sorted_end);
+  std::iota(tail.begin(), tail.end(), sorted_end);
   const auto less = [&](std::size_t x, std::size_t y) { return edge_less(edges[x], edges[y]); };
-  const auto sorted_end = std::is_sorted_until(order.begin(), order.end(), less);
-  std::sort(sorted_end, order.end(), less);
-  std::inplace_merge(order.begin(), sorted_end, order.end(), less);
+  std::sort(tail.begin(), tail.end(), less);
   ConstrainedForest f;
   f.scale = scale;
-  for (std::size_t i : order) {
-    f.edges.push_back(edges[i]);
-    f.w1.push_back(w1[i]);
-    f.weight += edges[i].w;
-    f.units += cf_units(p.at(edges[i].u), p.at(edges[i].v), scale);
+  f.edges.reserve(n), f.w1.reserve(n);
+  // A stable merge: on ties the sorted prefix's edge first.
+  std::size_t i = 0, j = 0;
+  while (i < sorted_end || j < tail.size()) {
+    const bool from_tail = i == sorted_end || (j < tail.size() && less(tail[j], i));
+    const std::size_t at = from_tail ? tail[j++] : i++;
+    f.edges.push_back(edges[at]);
+    f.w1.push_back(w1[at]);
+    f.weight += edges[at].w;
+    f.units += cf_units(p.at(edges[at].u), p.at(edges[at].v), scale);
   }
   detail::cf_assign_terminals(p, f);
   return f;

@@ -66,26 +66,35 @@ Tour tree_preorder(std::size_t n, const std::vector<Edge>& edges, VertexId root)
 Tour euler_shortcut(std::size_t n, const std::vector<Edge>& edges, VertexId start) {
   if (n == 0) return {};
   // Hierholzer's algorithm over edge ids, so parallel edges stay distinct.
-  std::vector<std::vector<std::pair<VertexId, std::size_t>>> adj(n);
+  // The adjacency is flat (CSR), each vertex's list in edge order (u's
+  // side before v's for each edge, as pushing to per-vertex lists gives).
+  std::vector<std::size_t> begin(n + 1, 0);
+  for (const Edge& e : edges)
+    ++begin[e.u + 1], ++begin[e.v + 1];
+  for (std::size_t v = 0; v < n; ++v)
+    begin[v + 1] += begin[v];
+  std::vector<std::pair<VertexId, std::size_t>> adj(2 * edges.size());
+  std::vector<std::size_t> cursor(begin.begin(), begin.end() - 1);
   for (std::size_t id = 0; id < edges.size(); ++id) {
-    adj[edges[id].u].emplace_back(edges[id].v, id);
-    adj[edges[id].v].emplace_back(edges[id].u, id);
+    adj[cursor[edges[id].u]++] = {edges[id].v, id};
+    adj[cursor[edges[id].v]++] = {edges[id].u, id};
   }
+  std::copy(begin.begin(), begin.end() - 1, cursor.begin());
   std::vector<char> used(edges.size(), 0);
-  std::vector<std::size_t> cursor(n, 0);
   std::vector<VertexId> stack{start};
   std::vector<VertexId> circuit;
+  circuit.reserve(edges.size() + 1);
   while (!stack.empty()) {
     const VertexId v = stack.back();
-    auto& c = cursor[v];
-    while (c < adj[v].size() && used[adj[v][c].second])
+    std::size_t& c = cursor[v];
+    while (c < begin[v + 1] && used[adj[c].second])
       ++c;
-    if (c == adj[v].size()) {
+    if (c == begin[v + 1]) {
       circuit.push_back(v);
       stack.pop_back();
     } else {
-      used[adj[v][c].second] = 1;
-      stack.push_back(adj[v][c].first);
+      used[adj[c].second] = 1;
+      stack.push_back(adj[c].first);
     }
   }
   std::reverse(circuit.begin(), circuit.end());

@@ -25,6 +25,7 @@ Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
   // The tree's adjacency (neighbour, forest edge) in edge order.
   std::vector<std::size_t> start(n + 1, 0);
   std::vector<std::pair<VertexId, std::size_t>> item;
+  item.reserve(2 * n);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t t = adjacency.start[at[i]]; t < adjacency.start[at[i] + 1]; ++t)
       item.emplace_back(local(adjacency.item[t]), adjacency.edge[t]);
@@ -58,6 +59,7 @@ Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
   // The tree doubled, less one copy of each edge on the depot–terminal
   // path: an Euler trail from the depot to the terminal, walked, shortcut.
   std::vector<Edge> trail;
+  trail.reserve(2 * n);
   for (VertexId v : members) {
     for (std::size_t t = start[v]; t < start[v + 1]; ++t) {
       const auto [w, id] = item[t];
