@@ -80,13 +80,6 @@ class LandingForest {
   ConstrainedForest rebuilt() const;
   /// The mission renumbered its vertices (monotonically): the keys follow.
   void rekey(const std::function<VertexId(VertexId)>& fresh);
-  /// Replaces the held forest (verify's rebuilt one).
-  void replace(ConstrainedForest forest) {
-    forest_ = std::move(forest);
-    index_ = {};
-    flown_.clear();
-    ++generation_;
-  }
   /// Per UAV of the instance (`uavs` in its depot order, at their latest
   /// poses): whether its fallback route must be flown again — its tree,
   /// site, pose or radius differ from when this was last asked (1: its

@@ -243,6 +243,63 @@ TEST_CASE("landing_route: one tree flown alone is its route in the whole forest"
   }
 }
 
+TEST_CASE("landing_order: degenerate trees walk as CF's routes walk them", "[landing]") {
+  // Hand-drawn instances where ties decide the walk: points on one line,
+  // destinations on top of each other and of a UAV or a site, a UAV on its
+  // own site, a UAV whose tree holds no destination. Each tree's order
+  // (landing_order, on the tree alone) against CF's routes of the whole.
+  struct Case {
+    const char* name;
+    std::vector<Point> uavs, sites, destinations;
+  };
+  const std::vector<Case> cases = {
+      {"collinear", {{0, 0}, {100, 0}}, {{50, 0}, {150, 0}}, {{10, 0}, {20, 0}, {30, 0}, {120, 0}}},
+      {"duplicates",
+       {{0, 0}, {0, 0}},
+       {{5, 5}, {5, 5}},
+       {{1, 1}, {1, 1}, {1, 1}, {0, 0}, {5, 5}, {2, 2}}},
+      {"uav on its site",
+       {{0, 0}, {300, 300}},
+       {{0, 0}, {300, 310}},
+       {{10, 0}, {0, 10}, {290, 300}}},
+      {"one tree empty", {{0, 0}, {1000, 1000}}, {{1, 0}, {1000, 1001}}, {{400, 400}, {410, 400}}},
+      {"grid ties",
+       {{0, 0}},
+       {{30, 30}},
+       {{10, 0}, {0, 10}, {10, 10}, {20, 10}, {10, 20}, {20, 20}, {30, 20}, {20, 30}}},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    Problem problem;
+    CfPoints points;
+    for (std::size_t i = 0; i < c.uavs.size(); ++i) {
+      Uav u;
+      u.id = "u" + std::to_string(i);
+      u.pose = {c.uavs[i].x, c.uavs[i].y, 0.0};
+      u.turn_radius = 10.0;
+      problem.uavs.push_back(u);
+      points.depots.push_back(c.uavs[i]);
+      problem.terminals.push_back({"t" + std::to_string(i), c.sites[i]});
+      points.terminals.push_back(c.sites[i]);
+    }
+    for (std::size_t i = 0; i < c.destinations.size(); ++i) {
+      problem.destinations.push_back({"d" + std::to_string(i), c.destinations[i], 1});
+      points.destinations.push_back(c.destinations[i]);
+    }
+    const ConstrainedForest forest = constrained_forest(points);
+    const std::vector<Route> all = landing_routes(problem, forest);
+    const auto adjacency = landing_adjacency(points, forest);
+    std::size_t visited = 0;
+    for (std::size_t d = 0; d < problem.uavs.size(); ++d) {
+      const Route order = landing_order(points, forest, adjacency, d);
+      CHECK(order.sequence == all[d].sequence);
+      CHECK(order.terminal == all[d].terminal);
+      visited += order.sequence.size();
+    }
+    CHECK(visited == c.destinations.size());  // every destination on exactly one order
+  }
+}
+
 TEST_CASE("refly_fallback: a changed order flown again is the order flown afresh", "[landing]") {
   // Routes of 40 stops changed the ways a tree changes (a stop added,
   // removed, two swapped), re-flown from the old legs with the same start
