@@ -89,7 +89,6 @@ void LandingForest::update(LandingInstance next, CfStats* stats) {
   }
   if (empty()) {
     forest_ = constrained_forest(next.points, {}, stats);
-    index_ = {};
     ++counts_.solved;
   } else {
     // One destination added or removed: the local step, proven on the pairs
@@ -111,6 +110,10 @@ void LandingForest::update(LandingInstance next, CfStats* stats) {
       ++counts_.repaired;
     }
   }
+  // A forest not reached by a local step is indexed now, O(N) beside the
+  // solve or the repair, so that the next local step indexes only the
+  // trees it changes rather than every tree, twice.
+  if (!index_.indexes(forest_, next.points.size())) index_ = cf_local_index(next.points, forest_);
   instance_ = std::move(next);
 }
 

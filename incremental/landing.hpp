@@ -92,8 +92,9 @@ class LandingForest {
   /// landing_adjacency of the held forest, kept until the forest changes.
   const ForestAdjacency& adjacency() const;
   const LandingCounts& counts() const { return counts_; }
-  /// The indexed trees kept with the forest for the local step (valid only
-  /// after a local step; the tests compare it with cf_local_index).
+  /// The indexed trees kept with the forest for the local step (valid after
+  /// every update that leaves a forest; the tests compare it with
+  /// cf_local_index).
   const CfLocalIndex& local_index() const { return index_; }
 
   const LandingInstance& instance() const { return instance_; }
