@@ -19,9 +19,12 @@ Route landing_order(const CfPoints& points, const ConstrainedForest& forest,
   std::vector<VertexId> at = landing_tree(adjacency, static_cast<VertexId>(depot));
   std::sort(at.begin(), at.end());
   const std::size_t n = at.size();
-  auto local = [&](VertexId v) {
-    return static_cast<VertexId>(std::lower_bound(at.begin(), at.end(), v) - at.begin());
-  };
+  // Instance vertex → tree vertex: a flat table, O(N) to fill with "none",
+  // then O(1) per look-up (a binary search of `at` was O(log T)).
+  std::vector<VertexId> local_of(points.size(), kNoVertex);
+  for (std::size_t i = 0; i < n; ++i)
+    local_of[at[i]] = static_cast<VertexId>(i);
+  auto local = [&](VertexId v) { return local_of[v]; };
   // The tree's adjacency (neighbour, forest edge) in edge order.
   std::vector<std::size_t> start(n + 1, 0);
   std::vector<std::pair<VertexId, std::size_t>> item;
