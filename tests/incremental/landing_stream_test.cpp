@@ -52,9 +52,10 @@ TEST_CASE("landing mission: the instance kept change by change is the one rebuil
     layout = m.plan_job().layout;
     INFO("step " << step);
     REQUIRE(m.landing_forest().instance() == m.landing_instance_rebuilt());
-    // The indexed trees the local step kept: the ones built afresh, and
-    // as defined.
+    // The indexed trees kept with every forest (a local step's, or built
+    // beside a solve or a repair): the ones built afresh, and as defined.
     const LandingForest& lf = m.landing_forest();
+    REQUIRE((lf.empty() || lf.local_index().valid));
     if (lf.local_index().valid) {
       ++indexed;
       REQUIRE(lf.local_index() == cf_local_index(lf.instance().points, lf.forest()));
