@@ -13,10 +13,6 @@
 
 namespace uavroute {
 
-std::int64_t cf_units(Point a, Point b, double scale) {
-  return std::llround(std::sqrt(squared_distance(a, b)) * scale);
-}
-
 double cf_scale(const CfPoints& points) {
   if (points.size() == 0) return 1.0;
   Point lo = points.at(0), hi = lo;

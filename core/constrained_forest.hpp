@@ -46,6 +46,7 @@
 //   assert(check_constrained_forest(pts, f).ok);
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -106,8 +107,17 @@ struct CfStats {
 inline constexpr std::size_t kCfMaxPoints = 10'000;
 
 /// The integer weight of a segment: round(√(Δx² + Δy²) · scale), the one
-/// definition every part of the solver (and its tests) uses.
-std::int64_t cf_units(Point a, Point b, double scale);
+/// definition every part of the solver (and its tests) uses. Rounded half
+/// away from zero, as std::llround, inline (the local step sums it over
+/// the whole forest): the value is at most 2⁴⁰ for a segment within the
+/// points' bounding box, so the truncation is exact and so is the fraction.
+inline std::int64_t cf_units(Point a, Point b, double scale) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  const double x = std::sqrt(dx * dx + dy * dy) * scale;
+  if (!(x < 9.0e15)) return std::llround(x);  // beyond 2⁵³ (not a segment of the instance)
+  const auto t = static_cast<std::int64_t>(x);
+  return x - static_cast<double>(t) >= 0.5 ? t + 1 : t;
+}
 /// scale = 2⁴⁰ / the diagonal of the points' bounding box (1 if it is 0).
 double cf_scale(const CfPoints& points);
 

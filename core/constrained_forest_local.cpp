@@ -133,15 +133,18 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, const std::vec
       if (edges[id].u == v || edges[id].v == v) f(id);
     }
   };
+  // x's tree rooted at x (each point's edge toward x), walked once and
+  // again only after a swap: the path from x to a candidate is then read
+  // by climbing (a tree has one path between two points).
   std::vector<std::size_t> via(p.size(), kNoEdge);
   std::vector<std::uint32_t> seen(p.size(), 0);
   std::vector<VertexId> stack;
-  for (std::size_t c = 1; c < k; ++c) {
-    const VertexId z = near[c].u == x ? near[c].v : near[c].u;
-    const auto round = static_cast<std::uint32_t>(c);
+  std::uint32_t round = 0;
+  const auto root_at_x = [&] {
+    ++round;
     stack.assign(1, x);
     seen[x] = round;
-    while (!stack.empty() && seen[z] != round) {
+    while (!stack.empty()) {
       const VertexId v = stack.back();
       stack.pop_back();
       for_each_at(v, [&](std::size_t id) {
@@ -149,6 +152,10 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, const std::vec
         if (seen[w] != round) seen[w] = round, via[w] = id, stack.push_back(w);
       });
     }
+  };
+  root_at_x();
+  for (std::size_t c = 1; c < k; ++c) {
+    const VertexId z = near[c].u == x ? near[c].v : near[c].u;
     if (seen[z] != round) continue;  // another tree
     std::size_t heaviest = kNoEdge;
     for (VertexId v = z; v != x;) {
@@ -163,6 +170,7 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, const std::vec
     if (was != joined.end()) joined.erase(was);
     edges.push_back(near[c]), w1.push_back(0), gone.push_back(0);
     joined.push_back(edges.size() - 1);
+    root_at_x();
   }
   // The edges that left go; the slots of the others are renumbered.
   std::vector<Edge> kept;

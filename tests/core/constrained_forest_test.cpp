@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -87,6 +88,34 @@ std::int64_t complete_optimum(const CfPoints& p) {
 }
 
 }  // namespace
+
+TEST_CASE("cf_units: round(length · scale) half away from zero, as std::llround", "[cf]") {
+  const auto reference = [](Point a, Point b, double scale) {
+    return std::llround(std::sqrt(squared_distance(a, b)) * scale);
+  };
+  // Ties and the doubles either side of them, small and near 2⁴⁰.
+  for (double at : {0.0, 0.5, 1.5, 2.5, 1e6 + 0.5, 1099511627775.5, 1099511627776.0}) {
+    for (double x : {std::nextafter(at, 0.0), at, std::nextafter(at, 2.0 * at + 1.0)}) {
+      INFO(x);
+      CHECK(cf_units({0.0, 0.0}, {x, 0.0}, 1.0) == reference({0.0, 0.0}, {x, 0.0}, 1.0));
+      CHECK(cf_units({x, 0.0}, {0.0, 0.0}, 1.0) == reference({x, 0.0}, {0.0, 0.0}, 1.0));
+    }
+  }
+  // Random segments in random boxes, at the scale the solver gives them.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> exponent(-3.0, 7.0), unit(-1.0, 1.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double side = std::pow(10.0, exponent(rng));
+    CfPoints p;
+    p.depots = {{side * unit(rng), side * unit(rng)}};
+    p.terminals = {{side * unit(rng), side * unit(rng)}};
+    const double scale = cf_scale(p);
+    REQUIRE(cf_units(p.depots[0], p.terminals[0], scale) ==
+            reference(p.depots[0], p.terminals[0], scale));
+  }
+  // Far beyond an instance's range (the exact path is not taken): as llround.
+  CHECK(cf_units({0.0, 0.0}, {1e300, 0.0}, 1e10) == reference({0.0, 0.0}, {1e300, 0.0}, 1e10));
+}
 
 TEST_CASE("constrained forest: edge cases", "[cf]") {
   CfPoints one{{{0, 0}}, {{10, 0}}, {}};
