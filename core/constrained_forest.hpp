@@ -110,11 +110,12 @@ inline constexpr std::size_t kCfMaxPoints = 10'000;
 /// definition every part of the solver (and its tests) uses. Rounded half
 /// away from zero, as std::llround, inline (the local step sums it over
 /// the whole forest): the value is at most 2⁴⁰ for a segment within the
-/// points' bounding box, so the truncation is exact and so is the fraction.
+/// points' bounding box, so the truncation is exact and so is the fraction;
+/// anything else (negative, 9·10¹⁵ or more, not a number) is std::llround's.
 inline std::int64_t cf_units(Point a, Point b, double scale) {
   const double dx = a.x - b.x, dy = a.y - b.y;
   const double x = std::sqrt(dx * dx + dy * dy) * scale;
-  if (!(x < 9.0e15)) return std::llround(x);  // beyond 2⁵³ (not a segment of the instance)
+  if (!(x >= 0.0 && x < 9.0e15)) return std::llround(x);
   const auto t = static_cast<std::int64_t>(x);
   return x - static_cast<double>(t) >= 0.5 ? t + 1 : t;
 }

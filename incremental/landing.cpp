@@ -110,11 +110,15 @@ void LandingForest::update(LandingInstance next, CfStats* stats) {
       ++counts_.repaired;
     }
   }
+  instance_ = std::move(next);
   // A forest not reached by a local step is indexed now, O(N) beside the
   // solve or the repair, so that the next local step indexes only the
-  // trees it changes rather than every tree, twice.
-  if (!index_.indexes(forest_, next.points.size())) index_ = cf_local_index(next.points, forest_);
-  instance_ = std::move(next);
+  // trees it changes rather than every tree, twice (after the instance is
+  // held: whatever throws here leaves the forest with its instance, and
+  // the index unusable).
+  if (!index_.indexes(forest_, instance_.points.size())) {
+    index_ = cf_local_index(instance_.points, forest_);
+  }
 }
 
 bool TreeSignature::operator==(const TreeSignature& o) const {

@@ -101,20 +101,43 @@ TEST_CASE("cf_units: round(length · scale) half away from zero, as std::llround
       CHECK(cf_units({x, 0.0}, {0.0, 0.0}, 1.0) == reference({x, 0.0}, {0.0, 0.0}, 1.0));
     }
   }
-  // Random segments in random boxes, at the scale the solver gives them.
+  // Every pair of random instances (20 points in a random box), at the
+  // scale the solver gives them: values spread over [0, 2⁴⁰].
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> exponent(-3.0, 7.0), unit(-1.0, 1.0);
-  for (int i = 0; i < 100000; ++i) {
+  std::size_t below_half = 0, above_half = 0;
+  for (int i = 0; i < 300; ++i) {
     const double side = std::pow(10.0, exponent(rng));
     CfPoints p;
-    p.depots = {{side * unit(rng), side * unit(rng)}};
-    p.terminals = {{side * unit(rng), side * unit(rng)}};
+    for (int k = 0; k < 5; ++k) {
+      p.depots.push_back({side * unit(rng), side * unit(rng)});
+      p.terminals.push_back({side * unit(rng), side * unit(rng)});
+    }
+    for (int k = 0; k < 10; ++k)
+      p.destinations.push_back({side * unit(rng), side * unit(rng)});
     const double scale = cf_scale(p);
-    REQUIRE(cf_units(p.depots[0], p.terminals[0], scale) ==
-            reference(p.depots[0], p.terminals[0], scale));
+    for (VertexId u = 0; u < p.size(); ++u) {
+      for (VertexId v = 0; v < p.size(); ++v) {
+        const double x = std::sqrt(squared_distance(p.at(u), p.at(v))) * scale;
+        const double fraction = x - std::floor(x);
+        below_half += fraction < 0.5, above_half += fraction >= 0.5;
+        REQUIRE(cf_units(p.at(u), p.at(v), scale) == reference(p.at(u), p.at(v), scale));
+      }
+    }
   }
-  // Far beyond an instance's range (the exact path is not taken): as llround.
-  CHECK(cf_units({0.0, 0.0}, {1e300, 0.0}, 1e10) == reference({0.0, 0.0}, {1e300, 0.0}, 1e10));
+  CHECK(below_half > 1000);  // both sides of every half were met
+  CHECK(above_half > 1000);
+  // Beyond an instance's range: from 2⁵² (integers only) past 9·10¹⁵ (where
+  // llround itself is called), and negative scales: as llround.
+  for (double x :
+       {4503599627370496.0, 4503599627370497.0, 8999999999999999.0, 9.0e15, 1.0e16, 1.0e17}) {
+    INFO(x);
+    CHECK(cf_units({0.0, 0.0}, {x, 0.0}, 1.0) == reference({0.0, 0.0}, {x, 0.0}, 1.0));
+  }
+  for (double x : {0.5, 2.5, 2.7, 3.2}) {
+    INFO(x);
+    CHECK(cf_units({0.0, 0.0}, {x, 0.0}, -1.0) == reference({0.0, 0.0}, {x, 0.0}, -1.0));
+  }
 }
 
 TEST_CASE("constrained forest: edge cases", "[cf]") {

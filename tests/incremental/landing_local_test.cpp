@@ -251,6 +251,7 @@ TEST_CASE("landing_order: degenerate trees walk as CF's routes walk them", "[lan
   struct Case {
     const char* name;
     std::vector<Point> uavs, sites, destinations;
+    bool a_tree_without_destinations = false;
   };
   const std::vector<Case> cases = {
       {"collinear", {{0, 0}, {100, 0}}, {{50, 0}, {150, 0}}, {{10, 0}, {20, 0}, {30, 0}, {120, 0}}},
@@ -262,7 +263,11 @@ TEST_CASE("landing_order: degenerate trees walk as CF's routes walk them", "[lan
        {{0, 0}, {300, 300}},
        {{0, 0}, {300, 310}},
        {{10, 0}, {0, 10}, {290, 300}}},
-      {"one tree empty", {{0, 0}, {1000, 1000}}, {{1, 0}, {1000, 1001}}, {{400, 400}, {410, 400}}},
+      {"one tree empty",
+       {{0, 0}, {1000, 1000}},
+       {{1, 0}, {1000, 1001}},
+       {{400, 400}, {410, 400}},
+       true},
       {"grid ties",
        {{0, 0}},
        {{30, 30}},
@@ -289,14 +294,21 @@ TEST_CASE("landing_order: degenerate trees walk as CF's routes walk them", "[lan
     const ConstrainedForest forest = constrained_forest(points);
     const std::vector<Route> all = landing_routes(problem, forest);
     const auto adjacency = landing_adjacency(points, forest);
-    std::size_t visited = 0;
+    std::vector<std::size_t> visited;
+    bool empty_tree = false;
     for (std::size_t d = 0; d < problem.uavs.size(); ++d) {
       const Route order = landing_order(points, forest, adjacency, d);
       CHECK(order.sequence == all[d].sequence);
       CHECK(order.terminal == all[d].terminal);
-      visited += order.sequence.size();
+      visited.insert(visited.end(), order.sequence.begin(), order.sequence.end());
+      empty_tree = empty_tree || order.sequence.empty();
     }
-    CHECK(visited == c.destinations.size());  // every destination on exactly one order
+    // Every destination on exactly one order, and the case as drawn.
+    std::sort(visited.begin(), visited.end());
+    std::vector<std::size_t> each(c.destinations.size());
+    std::iota(each.begin(), each.end(), std::size_t{0});
+    CHECK(visited == each);
+    if (c.a_tree_without_destinations) CHECK(empty_tree);
   }
 }
 
