@@ -43,14 +43,16 @@ std::vector<Edge> cf_violations(const CfPoints& p, const std::vector<Edge>& fore
                                 std::size_t limit, std::size_t& checked);
 
 /// Completes the certificate of `forest`, in which every edge but those of
-/// `fresh` (at most 16) carries a split that a previous certificate proved
+/// `fresh` (at most 24) carries a split that a previous certificate proved
 /// and the `fresh` ones are new or free to change (every other difference
 /// from that forest a removal): finds w1 on them against the pairs whose
 /// tree paths cross one (near their w1 as given). False when none exists,
 /// the forest is no common basis, or more than `max_sources` points lie
 /// below the `fresh` edges; `blame` then receives the edges whose old
-/// splits made a pair fail whatever the new ones, if any (freeing them
-/// too may succeed). `checked` counts the pairs examined.
+/// splits made a pair fail whatever the new ones, or (`*infeasible` set)
+/// those whose path maxima set the bounds on a contradiction of the new
+/// splits' system, if any (freeing them too may succeed). `checked`
+/// counts the pairs examined.
 /// `geometry` is the instance's (built once for every call on it).
 struct CfLocalGeometry {
   std::vector<Point> at;       // per vertex
@@ -66,7 +68,8 @@ bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& geometry,
                         const std::vector<Edge>& forest, std::vector<std::int64_t>& w1,
                         const std::vector<std::size_t>& fresh, double scale,
                         std::size_t max_sources, std::size_t& checked, CfLocalIndex& index,
-                        std::uint32_t changed_tree, std::vector<std::size_t>* blame = nullptr);
+                        std::uint32_t changed_tree, std::vector<std::size_t>* blame = nullptr,
+                        bool* infeasible = nullptr);
 
 /// The forest of a common basis of the candidates, with its split.
 ConstrainedForest cf_forest_of(const CfPoints& p, const std::vector<Edge>& cand,

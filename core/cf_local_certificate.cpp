@@ -71,7 +71,7 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) {
 
 namespace {
 
-constexpr std::size_t kMaxFresh = 16;
+constexpr std::size_t kMaxFresh = 24;
 
 // The maximum of a path's splits beside the new edges, the edge attaining
 // it (an id of the forest, or the child vertex of a parent edge in the
@@ -223,9 +223,18 @@ class LocalCheck {
     return true;
   }
 
-  // The splits near `target` that every pair checked allows.
-  bool solve(const std::vector<std::int64_t>& target, std::vector<std::int64_t>& alpha) const {
-    return splits_.solve(target, alpha);
+  // The splits near `target` that every pair checked allows. When there
+  // are none, the old edges carrying the maxima that set the bounds on the
+  // contradiction go to `blame` (freed, their splits may give way).
+  bool solve(const std::vector<std::int64_t>& target, std::vector<std::int64_t>& alpha,
+             std::vector<std::size_t>* blame) const {
+    std::vector<std::uint32_t> tags;
+    if (splits_.solve(target, alpha, blame ? &tags : nullptr)) return true;
+    for (std::uint32_t t : tags) {
+      const std::size_t id = edge_of(carriers_[t].first, carriers_[t].second);
+      if (id != kNoId) blame->push_back(id);
+    }
+    return false;
   }
 
  private:
@@ -302,7 +311,10 @@ class LocalCheck {
     const double bound = static_cast<double>(t) + 1.0;
     if (squared_distance(pa, pb) * scale2_ >= bound * bound) return true;
     const std::int64_t w = cf_units(pa, pb, scale_);
-    if (splits_.add(w, a1, a2, x1, x2, wr_)) return true;
+    // The carriers of a1 and a2, by tag, in case a bound they set is blamed.
+    const auto tag = static_cast<std::uint32_t>(carriers_.size());
+    carriers_.emplace_back(q1, false), carriers_.emplace_back(q2, true);
+    if (splits_.add(w, a1, a2, x1, x2, wr_, tag, tag + 1)) return true;
     // The old splits beside the new edges are too heavy for this pair: the
     // edges that carry them may need new splits too.
     if (blame && w < a1 + a2) {
@@ -323,6 +335,7 @@ class LocalCheck {
   const std::size_t m_;
   const double scale_, scale2_;
   Splits splits_;
+  std::vector<std::pair<PathMax, bool>> carriers_;  // by tag: a path's maximum, in M2
   std::vector<std::int64_t> wr_;
   Local max1_, max2_;
   std::vector<char> source_;
@@ -341,7 +354,8 @@ bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& g,
                         const std::vector<Edge>& forest, std::vector<std::int64_t>& w1,
                         const std::vector<std::size_t>& fresh, double scale,
                         std::size_t max_sources, std::size_t& checked, CfLocalIndex& index,
-                        std::uint32_t changed_tree, std::vector<std::size_t>* blame) {
+                        std::uint32_t changed_tree, std::vector<std::size_t>* blame,
+                        bool* infeasible) {
   const std::size_t k = fresh.size(), m = p.depots.size();
   if (forest.size() + m != p.size() || k == 0 || k > kMaxFresh) return false;
   // The trees to index again: those of the new edges' ends (and the one
@@ -367,7 +381,10 @@ bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& g,
   std::vector<std::int64_t> alpha, target(k);
   for (std::size_t i = 0; i < k; ++i)
     target[i] = w1[fresh[i]];  // an edge that had a split keeps it where it can
-  if (!check.solve(target, alpha)) return false;
+  if (!check.solve(target, alpha, blame)) {
+    if (infeasible) *infeasible = true;
+    return false;
+  }
   for (std::size_t i = 0; i < k; ++i)
     w1[fresh[i]] = alpha[i];
   // The changed trees indexed again with their new splits: the index of

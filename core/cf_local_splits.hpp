@@ -10,15 +10,20 @@
 
 namespace uavroute::detail {
 
-using Mask = std::uint16_t;                                  // a set of new edges, by bit
+using Mask = std::uint32_t;                                  // a set of new edges, by bit
 inline constexpr std::int64_t kFar = std::int64_t{1} << 61;  // beyond any weight or split
 
 // The constraints on the new edges' splits α_i: lo_i ≤ α_i ≤ hi_i and
 // α_i − α_j ≤ diff_ij (from a pair whose M1 path holds i and M2 path j).
+// Each bound keeps what set it last: an opaque tag of the caller's (the old
+// edge carrying the pair's other maximum, which a later round may free).
 struct Splits {
+  static constexpr std::uint32_t kNoTag = static_cast<std::uint32_t>(-1);
   std::size_t k;
   std::vector<std::int64_t> lo, hi, diff;  // diff: k × k
-  explicit Splits(std::size_t n) : k(n), lo(n, -kFar), hi(n, kFar), diff(n * n, kFar) {}
+  std::vector<std::uint32_t> lo_tag, hi_tag;
+  explicit Splits(std::size_t n)
+      : k(n), lo(n, -kFar), hi(n, kFar), diff(n * n, kFar), lo_tag(n, kNoTag), hi_tag(n, kNoTag) {}
   // The weight below which a pair with these maxima and crossings bounds
   // some split further (or fails); at or above it, it does not.
   std::int64_t matters(std::int64_t a1, std::int64_t a2, Mask x1, Mask x2,
@@ -39,13 +44,15 @@ struct Splits {
     return t;
   }
   // max(a1, α_i on the M1 path) + max(a2, W_j − α_j on the M2 path) ≤ w,
-  // term by term. False when a term is violated whatever the splits.
+  // term by term. False when a term is violated whatever the splits. A hi
+  // bound set here is tagged tag2 (it moves with a2), a lo bound tag1.
   bool add(std::int64_t w, std::int64_t a1, std::int64_t a2, Mask x1, Mask x2,
-           const std::vector<std::int64_t>& wr) {
+           const std::vector<std::int64_t>& wr, std::uint32_t tag1 = kNoTag,
+           std::uint32_t tag2 = kNoTag) {
     if (w < a1 + a2) return false;
     for (Mask s1 = x1; s1; s1 = static_cast<Mask>(s1 & (s1 - 1))) {
       const auto i = static_cast<std::size_t>(std::countr_zero(s1));
-      hi[i] = std::min(hi[i], w - a2);
+      if (w - a2 < hi[i]) hi[i] = w - a2, hi_tag[i] = tag2;
       for (Mask s2 = x2; s2; s2 = static_cast<Mask>(s2 & (s2 - 1))) {
         const auto j = static_cast<std::size_t>(std::countr_zero(s2));
         if (i == j) {
@@ -57,15 +64,16 @@ struct Splits {
     }
     for (Mask s2 = x2; s2; s2 = static_cast<Mask>(s2 & (s2 - 1))) {
       const auto j = static_cast<std::size_t>(std::countr_zero(s2));
-      lo[j] = std::max(lo[j], a1 + wr[j] - w);
+      if (a1 + wr[j] - w > lo[j]) lo[j] = a1 + wr[j] - w, lo_tag[j] = tag1;
     }
     return true;
   }
   // A solution near `target` (Floyd–Warshall on the k splits and a zero
   // node): the largest one at or below each split's target clamped into
   // its range of solutions. False when the system has none (a negative
-  // cycle).
-  bool solve(const std::vector<std::int64_t>& target, std::vector<std::int64_t>& alpha) const {
+  // cycle; then the tags of the bounds on it go to `blamed`).
+  bool solve(const std::vector<std::int64_t>& target, std::vector<std::int64_t>& alpha,
+             std::vector<std::uint32_t>* blamed = nullptr) const {
     const std::size_t n = k + 1, z = k;  // d[a][b]: α_b − α_a ≤ d[a][b]
     std::vector<std::int64_t> d(n * n, kFar);
     for (std::size_t i = 0; i < n; ++i)
@@ -91,7 +99,20 @@ struct Splits {
       }
       return true;
     };
-    if (!close()) return false;
+    if (!close()) {
+      if (blamed) {
+        // The splits on a negative cycle (d[i][i] < 0 after the closure):
+        // the tags of their bounds. A cycle of differences alone has none
+        // (old splits cannot help it).
+        for (std::size_t i = 0; i < k; ++i) {
+          if (d[i * n + i] >= 0) continue;
+          for (std::uint32_t t : {lo_tag[i], hi_tag[i]}) {
+            if (t != kNoTag) blamed->push_back(t);
+          }
+        }
+      }
+      return false;
+    }
     // Cap each split at its target clamped into [least, greatest] solution:
     // still solvable (the least solution meets every cap); its greatest
     // solution.

@@ -90,17 +90,19 @@ struct CfOptions {
 enum class CfLocal { none, leaf_added, hub_added, leaf_removed, reconnected };
 
 struct CfStats {
-  std::size_t candidates = 0;     // candidate edges in the last round
-  std::size_t rounds = 0;         // solves (1 + enlargements)
-  std::size_t added = 0;          // pairs added because their certificate failed
-  std::size_t greedy = 0;         // edges taken by the greedy warm start (last round)
-  std::size_t augmentations = 0;  // shortest augmenting paths (last round)
-  std::size_t settled = 0;        // elements the searches settled (last round)
-  std::size_t arcs = 0;           // arcs they relaxed (last round)
-  std::size_t repairs = 0;        // potentials recomputed by Bellman–Ford (last round)
-  std::size_t pairs_checked = 0;  // pairs the certificate examined (last round)
-  bool warm = false;              // repair: the repaired forest was proven optimal as it was
-  CfLocal local = CfLocal::none;  // constrained_forest_local: the step that was proven
+  std::size_t candidates = 0;      // candidate edges in the last round
+  std::size_t rounds = 0;          // solves (1 + enlargements)
+  std::size_t added = 0;           // pairs added because their certificate failed
+  std::size_t greedy = 0;          // edges taken by the greedy warm start (last round)
+  std::size_t augmentations = 0;   // shortest augmenting paths (last round)
+  std::size_t settled = 0;         // elements the searches settled (last round)
+  std::size_t arcs = 0;            // arcs they relaxed (last round)
+  std::size_t repairs = 0;         // potentials recomputed by Bellman–Ford (last round)
+  std::size_t pairs_checked = 0;   // pairs the certificate examined (last round)
+  bool warm = false;               // repair: the repaired forest was proven optimal as it was
+  CfLocal local = CfLocal::none;   // constrained_forest_local: the step that was proven
+  std::size_t freed = 0;           // local: old edges whose splits were freed (every round)
+  std::size_t freed_by_cycle = 0;  // of them, freed for a contradiction of the new splits
 };
 
 /// The largest instance (depots + terminals + destinations) accepted.

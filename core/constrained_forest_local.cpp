@@ -16,13 +16,13 @@ namespace {
 
 // The sources the local certificate may take (points below the new edge in
 // either tree) before the change counts as not local.
-constexpr std::size_t kMaxSources = 256;
+constexpr std::size_t kMaxSources = 1024;
 // The nearest points an added destination may connect to.
 constexpr std::size_t kHubCandidates = 8;
 constexpr std::size_t kNoEdge = static_cast<std::size_t>(-1);
 // Rounds of freeing old splits, and the most edges free at once.
 constexpr std::size_t kFreeRounds = 6;
-constexpr std::size_t kMaxFree = 16;
+constexpr std::size_t kMaxFree = 24;
 
 struct Change {
   bool insert = false;
@@ -185,23 +185,27 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, const std::vec
   return at_x;
 }
 
-// The new edges' splits, and where the old splits beside them make a pair
-// fail, those old edges' splits too (a few rounds, each freeing the edges
-// that carried the failing pair's maxima). Each round is the exact local
-// certificate of its own set of free edges.
+// The new edges' splits, and where the old splits beside them stand in the
+// way, those old edges' splits too (a few rounds, each freeing the edges
+// that carried the maxima of a pair that failed whatever the new splits, or
+// of the pairs whose bounds contradict each other). Each round is the exact
+// local certificate of its own set of free edges.
 bool certify(const CfPoints& p, const detail::CfLocalGeometry& g, const std::vector<Edge>& edges,
              std::vector<std::int64_t>& w1, std::vector<std::size_t> fresh, double scale,
-             CfLocalIndex& index, std::uint32_t changed_tree, std::size_t& checked) {
+             CfLocalIndex& index, std::uint32_t changed_tree, CfStats& st) {
   for (std::size_t round = 0; round < kFreeRounds; ++round) {
     std::vector<std::size_t> blame;
-    if (detail::cf_split_new_edges(p, g, edges, w1, fresh, scale, kMaxSources, checked, index,
-                                   changed_tree, &blame)) {
+    bool infeasible = false;
+    if (detail::cf_split_new_edges(p, g, edges, w1, fresh, scale, kMaxSources, st.pairs_checked,
+                                   index, changed_tree, &blame, &infeasible)) {
       return true;
     }
     std::size_t grew = 0;
     for (std::size_t id : blame) {
       if (std::find(fresh.begin(), fresh.end(), id) == fresh.end()) fresh.push_back(id), ++grew;
     }
+    st.freed += grew;
+    if (infeasible) st.freed_by_cycle += grew;
     if (grew == 0 || fresh.size() > kMaxFree) return false;
   }
   return false;
@@ -232,8 +236,7 @@ std::optional<ConstrainedForest> add_step(const CfPoints& p, VertexId x, std::ve
   edges.push_back(near.front()), w1.push_back(0);
   const std::vector<std::size_t> at_x = hub_swaps(p, x, near, edges, w1);
   const detail::CfLocalGeometry geometry(p);
-  if (!certify(p, geometry, edges, w1, at_x, scale, index, CfLocalIndex::kNoTree,
-               st.pairs_checked)) {
+  if (!certify(p, geometry, edges, w1, at_x, scale, index, CfLocalIndex::kNoTree, st)) {
     return std::nullopt;
   }
   st.local = at_x.size() == 1 ? CfLocal::leaf_added : CfLocal::hub_added;
@@ -323,8 +326,7 @@ std::optional<ConstrainedForest> constrained_forest_local(const CfPoints& points
     at_joins.push_back(edges.size());
     edges.push_back(e), w1.push_back(0);
   }
-  if (!certify(points, geometry, edges, w1, at_joins, scale, index, changed_tree,
-               st.pairs_checked)) {
+  if (!certify(points, geometry, edges, w1, at_joins, scale, index, changed_tree, st)) {
     return done(std::nullopt);
   }
   st.local = CfLocal::reconnected;

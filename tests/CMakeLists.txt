@@ -14,6 +14,7 @@ add_executable(uavroute_tests
   core/dubins_test.cpp
   core/mst_test.cpp
   core/cf_local_index_test.cpp
+  core/cf_local_splits_test.cpp
   core/fixtures.cpp
   core/tour_test.cpp
   core/perfect_matching_test.cpp

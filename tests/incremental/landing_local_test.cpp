@@ -59,7 +59,7 @@ std::size_t degree(const ConstrainedForest& f, VertexId v) {
 
 TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landing][cf]") {
   std::map<CfLocal, int> taken;
-  int gave_up = 0;
+  int gave_up = 0, by_cycle = 0;  // by_cycle: proven after freeing splits for a contradiction
   for (unsigned seed : {1u, 2u, 3u}) {
     std::mt19937_64 rng(seed);
     const std::size_t m = 2 + seed, n = 60 + 20 * seed;
@@ -114,6 +114,7 @@ TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landi
         REQUIRE(local->units == full.units);
         REQUIRE(check_constrained_forest(p, *local).ok);
         ++taken[st.local];
+        if (st.freed_by_cycle > 0) ++by_cycle;
         f = *local;
       } else {
         ++gave_up;
@@ -126,6 +127,7 @@ TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landi
   CHECK(taken[CfLocal::leaf_removed] > 0);
   CHECK(taken[CfLocal::reconnected] > 0);
   CHECK(gave_up > 0);  // some changes are not local (degree 3, or a tree's partition moves)
+  CHECK(by_cycle > 0);
 }
 
 TEST_CASE("constrained_forest_local: other changes are left to the repair", "[landing][cf]") {
