@@ -105,26 +105,35 @@ ConstrainedForest finish(const CfPoints& p, std::vector<Edge> edges, std::vector
 // way between points of its tree: its nearest points `near` in turn, as
 // Chin and Houck insert into a spanning tree — the edge to z joins when it
 // is lighter than the heaviest edge on the tree path from x to z, which
-// leaves (points of other trees are left to the full repair). Returns the
+// leaves (points of other trees are left to the full repair). x is new:
+// its one edge is the last of `edges`. `tree`, when given, is each other
+// point's tree (the kept index's): only x's tree then goes into the
+// adjacency, the one part of the forest the swaps can reach. Returns the
 // indices of x's edges.
 std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, const std::vector<Edge>& near,
-                                   std::vector<Edge>& edges, std::vector<std::int64_t>& w1) {
-  const std::size_t k = near.size();
-  // The forest's adjacency (CSR); edges that leave are marked, and the few
-  // that join are all at x (listed apart).
-  std::vector<std::size_t> start(p.size() + 1, 0), item(2 * edges.size());
-  for (const Edge& e : edges)
-    ++start[e.u + 1], ++start[e.v + 1];
+                                   std::vector<Edge>& edges, std::vector<std::int64_t>& w1,
+                                   const std::vector<std::uint32_t>* tree) {
+  const std::size_t k = near.size(), entry = edges.size();
+  const VertexId parent = near.front().u == x ? near.front().v : near.front().u;
+  const std::uint32_t own =
+      tree != nullptr && parent < tree->size() ? (*tree)[parent] : CfLocalIndex::kNoTree;
+  // The adjacency (CSR) of x's tree but x (of the whole forest without
+  // `tree`); edges that leave are marked, and the few that join are all at
+  // x (listed apart).
+  std::vector<std::size_t> scope;
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    if (own == CfLocalIndex::kNoTree || (*tree)[edges[i].u] == own) scope.push_back(i);
+  }
+  std::vector<std::size_t> start(p.size() + 1, 0), item(2 * scope.size());
+  for (std::size_t i : scope)
+    ++start[edges[i].u + 1], ++start[edges[i].v + 1];
   for (std::size_t v = 0; v < p.size(); ++v)
     start[v + 1] += start[v];
   std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < edges.size(); ++i)
+  for (std::size_t i : scope)
     item[fill[edges[i].u]++] = i, item[fill[edges[i].v]++] = i;
   std::vector<char> gone(edges.size(), 0);
-  std::vector<std::size_t> joined;  // edges at x
-  for (std::size_t i = 0; i < edges.size(); ++i) {
-    if (edges[i].u == x || edges[i].v == x) joined.push_back(i);
-  }
+  std::vector<std::size_t> joined{edges.size() - 1};  // edges at x
   auto for_each_at = [&](VertexId v, auto&& f) {
     for (std::size_t t = start[v]; t < start[v + 1]; ++t) {
       if (!gone[item[t]]) f(item[t]);
@@ -172,6 +181,7 @@ std::vector<std::size_t> hub_swaps(const CfPoints& p, VertexId x, const std::vec
     joined.push_back(edges.size() - 1);
     root_at_x();
   }
+  if (edges.size() == entry) return joined;  // no swap: x a leaf on its edge, every slot kept
   // The edges that left go; the slots of the others are renumbered.
   std::vector<Edge> kept;
   std::vector<std::int64_t> kept_w1;
@@ -234,7 +244,8 @@ std::optional<ConstrainedForest> add_step(const CfPoints& p, VertexId x, std::ve
     near.push_back(make_edge(x, by_d2[i].second, distance(at, p.at(by_d2[i].second))));
   std::sort(near.begin(), near.end(), edge_less);
   edges.push_back(near.front()), w1.push_back(0);
-  const std::vector<std::size_t> at_x = hub_swaps(p, x, near, edges, w1);
+  const std::vector<std::size_t> at_x =
+      hub_swaps(p, x, near, edges, w1, index.valid ? &index.tree : nullptr);
   const detail::CfLocalGeometry geometry(p);
   if (!certify(p, geometry, edges, w1, at_x, scale, index, CfLocalIndex::kNoTree, st)) {
     return std::nullopt;
