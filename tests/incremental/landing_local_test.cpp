@@ -1,7 +1,9 @@
 // The local step of the constrained forest (constrained_forest_local)
 // against a full CF solve after every change of random streams: the same
 // integer weight whenever the step claims a proof, the certificate against
-// every pair, and every kind of step taken; and in a mission, streams that
+// every pair, and every kind of step taken, some proven only after freeing
+// old splits (for pairs that failed, and for a contradiction of the new
+// splits' system); and in a mission, streams that
 // remove the destinations on many circuits (hubs of the forest) and add
 // destinations between others, verified after each change.
 #include <catch2/catch.hpp>
@@ -59,7 +61,9 @@ std::size_t degree(const ConstrainedForest& f, VertexId v) {
 
 TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landing][cf]") {
   std::map<CfLocal, int> taken;
-  int gave_up = 0, by_cycle = 0;  // by_cycle: proven after freeing splits for a contradiction
+  // freed: proven after freeing old splits (any round); by_cycle: some of
+  // them for a contradiction of the new splits' system.
+  int gave_up = 0, freed = 0, by_cycle = 0;
   for (unsigned seed : {1u, 2u, 3u}) {
     std::mt19937_64 rng(seed);
     const std::size_t m = 2 + seed, n = 60 + 20 * seed;
@@ -114,7 +118,9 @@ TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landi
         REQUIRE(local->units == full.units);
         REQUIRE(check_constrained_forest(p, *local).ok);
         ++taken[st.local];
+        if (st.freed > 0) ++freed;
         if (st.freed_by_cycle > 0) ++by_cycle;
+        REQUIRE(st.freed_by_cycle <= st.freed);
         f = *local;
       } else {
         ++gave_up;
@@ -126,7 +132,8 @@ TEST_CASE("constrained_forest_local: every proven step is CF's optimum", "[landi
   CHECK(taken[CfLocal::hub_added] > 0);
   CHECK(taken[CfLocal::leaf_removed] > 0);
   CHECK(taken[CfLocal::reconnected] > 0);
-  CHECK(gave_up > 0);  // some changes are not local (degree 3, or a tree's partition moves)
+  CHECK(gave_up > 0);       // some changes are not local (degree 3, or a tree's partition moves)
+  CHECK(freed > by_cycle);  // some freed only for pairs that failed whatever the splits
   CHECK(by_cycle > 0);
 }
 
