@@ -230,6 +230,9 @@ class Mission {
   void raise_version(std::uint64_t v) { version_ = std::max(version_, v); }
 
  private:
+  // tests/incremental/mission_test_access.hpp: a state made inconsistent on
+  // purpose, the one way to reach what verify does when a check fails.
+  friend struct MissionTestAccess;
   static constexpr std::uint32_t kNoSlot = static_cast<std::uint32_t>(-1);
   struct UavState {
     Uav uav;  // id, latest pose, radius, home

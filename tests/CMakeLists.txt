@@ -50,6 +50,7 @@ add_executable(uavroute_tests
   incremental/mission_cap_test.cpp
   incremental/ct_cap_test.cpp
   incremental/mission_test.cpp
+  incremental/mission_replace_test.cpp
   incremental/mission_fleet_test.cpp
   incremental/plan_test.cpp
   incremental/plan_priority_test.cpp

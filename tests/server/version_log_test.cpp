@@ -2,8 +2,9 @@
 // through the cases found by a hostile test of the server: empty site
 // changes (no change, nothing logged, the mission restorable), a zero
 // improvement budget (no search, an answer at once), a restart after a
-// salvage (above every version served before it), and headings beyond 2π
-// (taken modulo 2π, so what is served verifies).
+// salvage (above every version served before it), a verify that replaces
+// the state (a version of its own, a restart above it), and headings beyond
+// 2π (taken modulo 2π, so what is served verifies).
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "server/service.hpp"
 #include "server/store/salvage.hpp"
 #include "server/store/sqlite_store.hpp"
+#include "tests/incremental/mission_test_access.hpp"
 #include "tests/server/service_call.hpp"
 
 using namespace uavroute;
@@ -21,6 +23,11 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 namespace {
+
+struct Collector : Subscriber {
+  std::vector<json> lines;
+  void deliver(std::string line) override { lines.push_back(json::parse(line)); }
+};
 
 std::string fresh_dir(const std::string& tag) {
   const auto dir = fs::temp_directory_path() /
@@ -123,6 +130,60 @@ TEST_CASE("version log: after a salvage, a restart publishes above every version
   // Before the fix: the salvaged state (other routes, perhaps) came back
   // under the very number the restart before had served.
   REQUIRE(version_of(after.service, "ferry") > served);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("version log: a verify that replaces the state publishes it as a version of its own",
+          "[server][store][verify]") {
+  // The served state made inconsistent on purpose (no request can): verify
+  // fails, names the check, and the rebuilt state is served under a new
+  // version, told to the subscribers with every UAV's route; a restart,
+  // which replays the log (not the replacement), publishes above it.
+  const std::string dir = fresh_dir("verify");
+  std::uint64_t replaced = 0;
+  {
+    Restarted r(dir);
+    REQUIRE(call(r.service, "mission.create", kLanding).contains("result"));
+    REQUIRE(call(r.service, "destinations.add",
+                 {{"mission", "ferry"}, {"destinations", {{{"id", "f2"}, {"x", 700}, {"y", 100}}}}})
+                .contains("result"));
+    auto watcher = std::make_shared<Collector>();
+    const json sub = json::parse(handle_line(r.service,
+                                             protocol::dump({{"jsonrpc", "2.0"},
+                                                             {"id", 2},
+                                                             {"method", "mission.subscribe"},
+                                                             {"params", {{"mission", "ferry"}}}}),
+                                             watcher));
+    REQUIRE(sub["result"]["subscribed"] == true);
+    const std::size_t before_lines = watcher->lines.size();
+    const std::uint64_t v = version_of(r.service, "ferry");
+    REQUIRE(r.service.with_live_mission("ferry", [](const Mission& m) {
+      // The entry's Mission is not const; the service lends it as const.
+      MissionTestAccess::lengthen_served_route(const_cast<Mission&>(m), "a", 25.0);
+    }));
+    const json bad = call(r.service, "mission.verify", {{"mission", "ferry"}});
+    INFO(bad.dump());
+    REQUIRE(bad.contains("result"));
+    CHECK(bad["result"]["ok"] == false);
+    CHECK(bad["result"]["replaced"] == true);
+    CHECK(bad["result"]["detail"].get<std::string>().find("served route of a") !=
+          std::string::npos);
+    CHECK(bad["result"]["version"] == v + 1);
+    replaced = v + 1;
+    CHECK(version_of(r.service, "ferry") == replaced);
+    REQUIRE(watcher->lines.size() == before_lines + 1);
+    const json& told = watcher->lines.back();
+    CHECK(told["method"] == "routes.changed");
+    CHECK(told["params"]["version"] == replaced);
+    REQUIRE(told["params"]["routes"].size() == 1);
+    CHECK(told["params"]["routes"][0]["uav"] == "a");
+    const json good = call(r.service, "mission.verify", {{"mission", "ferry"}});
+    CHECK(good["result"]["ok"] == true);
+    CHECK(good["result"]["version"] == replaced);  // nothing replaced again
+  }
+  Restarted after(dir);
+  CHECK(version_of(after.service, "ferry") > replaced);
+  CHECK(call(after.service, "mission.verify", {{"mission", "ferry"}})["result"]["ok"] == true);
   fs::remove_all(dir);
 }
 
