@@ -72,6 +72,7 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) {
 namespace {
 
 constexpr std::size_t kMaxFresh = 24;
+static_assert(kMaxFresh < 8 * sizeof(Mask), "a set of new edges is one bit each of a Mask");
 
 // The maximum of a path's splits beside the new edges, the edge attaining
 // it (an id of the forest, or the child vertex of a parent edge in the
@@ -312,9 +313,14 @@ class LocalCheck {
     if (squared_distance(pa, pb) * scale2_ >= bound * bound) return true;
     const std::int64_t w = cf_units(pa, pb, scale_);
     // The carriers of a1 and a2, by tag, in case a bound they set is blamed.
+    // (kept only where a bound took them: one pair in many).
     const auto tag = static_cast<std::uint32_t>(carriers_.size());
     carriers_.emplace_back(q1, false), carriers_.emplace_back(q2, true);
-    if (splits_.add(w, a1, a2, x1, x2, wr_, tag, tag + 1)) return true;
+    bool tagged = false;
+    if (splits_.add(w, a1, a2, x1, x2, wr_, tag, tag + 1, &tagged)) {
+      if (!tagged) carriers_.resize(tag);
+      return true;
+    }
     // The old splits beside the new edges are too heavy for this pair: the
     // edges that carry them may need new splits too.
     if (blame && w < a1 + a2) {

@@ -45,14 +45,18 @@ struct Splits {
   }
   // max(a1, α_i on the M1 path) + max(a2, W_j − α_j on the M2 path) ≤ w,
   // term by term. False when a term is violated whatever the splits. A hi
-  // bound set here is tagged tag2 (it moves with a2), a lo bound tag1.
+  // bound set here is tagged tag2 (it moves with a2), a lo bound tag1;
+  // *tagged tells whether either tag was kept.
   bool add(std::int64_t w, std::int64_t a1, std::int64_t a2, Mask x1, Mask x2,
            const std::vector<std::int64_t>& wr, std::uint32_t tag1 = kNoTag,
-           std::uint32_t tag2 = kNoTag) {
+           std::uint32_t tag2 = kNoTag, bool* tagged = nullptr) {
     if (w < a1 + a2) return false;
     for (Mask s1 = x1; s1; s1 = static_cast<Mask>(s1 & (s1 - 1))) {
       const auto i = static_cast<std::size_t>(std::countr_zero(s1));
-      if (w - a2 < hi[i]) hi[i] = w - a2, hi_tag[i] = tag2;
+      if (w - a2 < hi[i]) {
+        hi[i] = w - a2, hi_tag[i] = tag2;
+        if (tagged) *tagged = true;
+      }
       for (Mask s2 = x2; s2; s2 = static_cast<Mask>(s2 & (s2 - 1))) {
         const auto j = static_cast<std::size_t>(std::countr_zero(s2));
         if (i == j) {
@@ -64,7 +68,10 @@ struct Splits {
     }
     for (Mask s2 = x2; s2; s2 = static_cast<Mask>(s2 & (s2 - 1))) {
       const auto j = static_cast<std::size_t>(std::countr_zero(s2));
-      if (a1 + wr[j] - w > lo[j]) lo[j] = a1 + wr[j] - w, lo_tag[j] = tag1;
+      if (a1 + wr[j] - w > lo[j]) {
+        lo[j] = a1 + wr[j] - w, lo_tag[j] = tag1;
+        if (tagged) *tagged = true;
+      }
     }
     return true;
   }
@@ -85,25 +92,14 @@ struct Splits {
         if (i != j) d[j * n + i] = std::min(d[j * n + i], diff[i * k + j]);  // α_i − α_j
       }
     }
-    auto close = [&] {
-      for (std::size_t c = 0; c < n; ++c) {
-        for (std::size_t a = 0; a < n; ++a) {
-          for (std::size_t b = 0; b < n; ++b) {
-            if (d[a * n + c] < kFar && d[c * n + b] < kFar)
-              d[a * n + b] = std::min(d[a * n + b], d[a * n + c] + d[c * n + b]);
-          }
-        }
-      }
-      for (std::size_t a = 0; a < n; ++a) {
-        if (d[a * n + a] < 0) return false;
-      }
-      return true;
-    };
-    if (!close()) {
-      if (blamed) {
-        // The splits on a negative cycle (d[i][i] < 0 after the closure):
-        // the tags of their bounds. A cycle of differences alone has none
-        // (old splits cannot help it).
+    if (!closure(d, n)) {
+      if (blamed && !differences_contradict()) {
+        // Every negative cycle passes the zero node, through a hi bound
+        // and a lo bound of splits on it (d[i][i] < 0 after the closure):
+        // the tags of those splits' bounds. Freed, no negative cycle is
+        // left (one would be a negative cycle here too, through bounds of
+        // splits blamed here). A cycle of differences alone names none
+        // (no old split takes part in it).
         for (std::size_t i = 0; i < k; ++i) {
           if (d[i * n + i] >= 0) continue;
           for (std::uint32_t t : {lo_tag[i], hi_tag[i]}) {
@@ -121,11 +117,43 @@ struct Splits {
       const std::int64_t cap = std::clamp<std::int64_t>(target[i], least, greatest);
       d[z * n + i] = std::min(d[z * n + i], cap);
     }
-    if (!close()) return false;
+    if (!closure(d, n)) return false;
     alpha.resize(k);
     for (std::size_t i = 0; i < k; ++i)
       alpha[i] = d[z * n + i];
     return true;
+  }
+
+  // Floyd–Warshall on the n × n matrix d (kFar: no arc), sums saturated at
+  // −kFar (with a negative cycle they would otherwise grow without bound);
+  // false when a negative cycle is left (some d[a][a] < 0).
+  static bool closure(std::vector<std::int64_t>& d, std::size_t n) {
+    for (std::size_t c = 0; c < n; ++c) {
+      for (std::size_t a = 0; a < n; ++a) {
+        if (d[a * n + c] >= kFar) continue;
+        for (std::size_t b = 0; b < n; ++b) {
+          if (d[c * n + b] < kFar)
+            d[a * n + b] = std::min(d[a * n + b], std::max(-kFar, d[a * n + c] + d[c * n + b]));
+        }
+      }
+    }
+    for (std::size_t a = 0; a < n; ++a) {
+      if (d[a * n + a] < 0) return false;
+    }
+    return true;
+  }
+
+  // The differences alone have no solution (a negative cycle without the
+  // zero node).
+  bool differences_contradict() const {
+    std::vector<std::int64_t> d(k * k, kFar);
+    for (std::size_t i = 0; i < k; ++i) {
+      d[i * k + i] = 0;
+      for (std::size_t j = 0; j < k; ++j) {
+        if (i != j) d[j * k + i] = std::min(d[j * k + i], diff[i * k + j]);
+      }
+    }
+    return !closure(d, k);
   }
 };
 
