@@ -58,7 +58,41 @@ struct CfLocalGeometry {
   std::vector<Point> at;       // per vertex
   std::vector<VertexId> by_x;  // vertices by x
   std::vector<double> xs;      // their x
+  // A uniform grid of side cells (about two points each) over the points'
+  // bounding square: cell (i, j) at row j holds by_cell[cell_start[j·side
+  // + i] .. cell_start[j·side + i + 1]).
+  double x0 = 0.0, y0 = 0.0, cell = 1.0;
+  std::size_t side = 1;
+  std::vector<std::size_t> cell_start;
+  std::vector<VertexId> by_cell;
   explicit CfLocalGeometry(const CfPoints& p);
+  // The cells meeting the square of half-width r about c: columns
+  // [i0, i1], rows [j0, j1]. A point's cell is box(it, 0); the cell of
+  // every point in the square is in the box (each step is monotone).
+  struct Box {
+    std::size_t i0, i1, j0, j1;
+    std::size_t cells() const { return (i1 - i0 + 1) * (j1 - j0 + 1); }
+  };
+  Box box(Point c, double r) const {
+    const auto at_most = [&](double v) {
+      if (!(v > 0.0)) return std::size_t{0};
+      return v >= static_cast<double>(side - 1) ? side - 1 : static_cast<std::size_t>(v);
+    };
+    return {at_most((c.x - r - x0) / cell), at_most((c.x + r - x0) / cell),
+            at_most((c.y - r - y0) / cell), at_most((c.y + r - y0) / cell)};
+  }
+  // Every point of box b to f (a superset of those within r of c for
+  // b = box(c, r)), until f returns false; false then.
+  template <class F>
+  bool each_in(const Box& b, F&& f) const {
+    for (std::size_t j = b.j0; j <= b.j1; ++j) {
+      const std::size_t lo = cell_start[j * side + b.i0], hi = cell_start[j * side + b.i1 + 1];
+      for (std::size_t k = lo; k < hi; ++k) {
+        if (!f(by_cell[k])) return false;
+      }
+    }
+    return true;
+  }
 };
 /// `index` is the kept index of `forest` but for the trees of the `fresh`
 /// edges' ends and `changed_tree` (a depot's index, or none: beyond the

@@ -13,6 +13,7 @@ add_executable(uavroute_tests
   test_main.cpp
   core/dubins_test.cpp
   core/mst_test.cpp
+  core/cf_local_certificate_test.cpp
   core/cf_local_index_test.cpp
   core/cf_local_splits_test.cpp
   core/fixtures.cpp
