@@ -29,6 +29,7 @@ add_library(uavroute_core STATIC
   cf_local_certificate.cpp
   cf_local_index.cpp
   cf_local_rejoin.cpp
+  cf_local_walk.cpp
   degree_constrained_mst.cpp
   perfect_matching.cpp
   local_search.cpp

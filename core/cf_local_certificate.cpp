@@ -23,75 +23,10 @@
 #include "core/cf_internal.hpp"
 #include "core/cf_local_splits.hpp"
 #include "core/cf_local_trees.hpp"
+#include "core/cf_local_walk.hpp"
 #include "core/geometry.hpp"
 
 namespace uavroute::detail {
-
-CfLocalGeometry::CfLocalGeometry(const CfPoints& p) {
-  const std::size_t nv = p.size();
-  at.resize(nv);
-  for (VertexId v = 0; v < nv; ++v)
-    at[v] = p.at(v);
-  // By x (ties by vertex): counted into nv buckets of equal width, then
-  // each bucket sorted (O(N) for points of bounded density, the case of a
-  // mission; O(N log N) when most points share a few buckets, e.g. a
-  // survey line with one point far to its side).
-  by_x.resize(nv);
-  double lo = 0.0, hi = 0.0;
-  for (VertexId v = 0; v < nv; ++v) {
-    lo = v == 0 ? at[v].x : std::min(lo, at[v].x);
-    hi = v == 0 ? at[v].x : std::max(hi, at[v].x);
-  }
-  double width = (hi - lo) / static_cast<double>(nv);
-  if (!(width > 0.0) || !std::isfinite(width)) width = 1.0;  // one x, or a subnormal spread
-  auto bucket = [&](VertexId v) {
-    return std::min(nv - 1, static_cast<std::size_t>((at[v].x - lo) / width));
-  };
-  std::vector<std::size_t> start(nv + 1, 0);
-  for (VertexId v = 0; v < nv; ++v)
-    ++start[bucket(v) + 1];
-  for (std::size_t b = 0; b < nv; ++b)
-    start[b + 1] += start[b];
-  std::vector<std::size_t> next(start.begin(), start.end() - 1);
-  for (VertexId v = 0; v < nv; ++v)
-    by_x[next[bucket(v)]++] = v;
-  const auto by_x_then_vertex = [&](VertexId a, VertexId b) {
-    return at[a].x < at[b].x || (at[a].x == at[b].x && a < b);
-  };
-  for (std::size_t b = 0; b < nv; ++b) {
-    if (start[b + 1] - start[b] > 1) {
-      std::sort(by_x.begin() + static_cast<std::ptrdiff_t>(start[b]),
-                by_x.begin() + static_cast<std::ptrdiff_t>(start[b + 1]), by_x_then_vertex);
-    }
-  }
-  xs.resize(nv);
-  for (std::size_t i = 0; i < nv; ++i)
-    xs[i] = at[by_x[i]].x;
-  // The grid, by a counting sort of the cells in row order (a row's cells
-  // are consecutive, so a box's row is one range).
-  if (nv == 0) return;
-  double ylo = at[0].y, yhi = at[0].y;
-  for (VertexId v = 0; v < nv; ++v)
-    ylo = std::min(ylo, at[v].y), yhi = std::max(yhi, at[v].y);
-  side =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(nv) / 2.0)));
-  x0 = lo, y0 = ylo;
-  cell = std::max(hi - lo, yhi - ylo) / static_cast<double>(side);
-  if (!(cell > 0.0) || !std::isfinite(cell)) cell = 1.0;
-  std::vector<std::size_t> of(nv);
-  cell_start.assign(side * side + 1, 0);
-  for (VertexId v = 0; v < nv; ++v) {
-    const Box b = box(at[v], 0.0);
-    of[v] = b.j0 * side + b.i0;
-    ++cell_start[of[v] + 1];
-  }
-  for (std::size_t c = 0; c < side * side; ++c)
-    cell_start[c + 1] += cell_start[c];
-  std::vector<std::size_t> put(cell_start.begin(), cell_start.end() - 1);
-  by_cell.resize(nv);
-  for (VertexId v = 0; v < nv; ++v)
-    by_cell[put[of[v]]++] = v;
-}
 
 namespace {
 
@@ -106,164 +41,6 @@ struct PathMax {
   std::size_t arg;  // kNoId: see child
   VertexId child;   // kNoVertex: an empty path
   Mask crossed;
-};
-
-// The changed trees in preorder from their depots (M1's rooting; each
-// subtree a range of positions), with what a walk reads per position: the
-// point, its parent's position, the end of its subtree, its parent edge
-// (id, bit, split in M1 and in M2) and its subtree's bounding box.
-struct Box {
-  double x0, x1, y0, y1;
-  // The squared distance from c to the box: at most that to any point in
-  // it, in floating point too (each step is monotone).
-  double squared_distance(Point c) const {
-    const double dx = std::max(std::max(x0 - c.x, c.x - x1), 0.0);
-    const double dy = std::max(std::max(y0 - c.y, c.y - y1), 0.0);
-    return dx * dx + dy * dy;
-  }
-};
-
-struct Preorder {
-  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
-  std::vector<VertexId> vert;
-  std::vector<std::uint32_t> parent, end;
-  std::vector<std::size_t> edge;
-  std::vector<Mask> bit;
-  std::vector<std::int64_t> s1, s2;
-  std::vector<Box> box;
-  std::vector<std::uint32_t> pos;  // per vertex (kNone outside the changed trees)
-};
-
-Preorder preorder(const CfTrees& trees, const CfLocalIndex& index, const CfLocalGeometry& g,
-                  std::size_t m, const std::vector<std::int64_t>& w1,
-                  const std::vector<Mask>& bits) {
-  Preorder o;
-  o.pos.assign(g.at.size(), Preorder::kNone);
-  const std::size_t n = trees.members.size();
-  o.vert.reserve(n), o.parent.reserve(n), o.edge.reserve(n);
-  std::vector<VertexId> stack;
-  for (VertexId d = 0; d < m; ++d) {
-    if (!trees.member[d]) continue;
-    stack.assign(1, d);
-    while (!stack.empty()) {
-      const VertexId v = stack.back();
-      stack.pop_back();
-      const VertexId up = index.up1[v];
-      o.pos[v] = static_cast<std::uint32_t>(o.vert.size());
-      o.vert.push_back(v);
-      o.parent.push_back(up == kNoVertex ? Preorder::kNone : o.pos[up]);
-      o.edge.push_back(up == kNoVertex ? kNoId : trees.pe1[v]);
-      const auto [lo, hi] = trees.around(v);
-      for (auto it = lo; it != hi; ++it) {
-        if (it->first != up) stack.push_back(it->first);
-      }
-    }
-  }
-  const std::size_t k = o.vert.size();
-  o.end.resize(k), o.bit.resize(k), o.s1.resize(k), o.s2.resize(k), o.box.resize(k);
-  for (std::size_t i = 0; i < k; ++i) {
-    const Point at = g.at[o.vert[i]];
-    o.box[i] = {at.x, at.x, at.y, at.y};
-    o.end[i] = static_cast<std::uint32_t>(i + 1);
-    const std::size_t id = o.edge[i];
-    if (id == kNoId) {
-      o.bit[i] = 0, o.s1[i] = o.s2[i] = kCfEmptyPath;
-    } else {
-      o.bit[i] = bits[id], o.s1[i] = w1[id], o.s2[i] = trees.units[id] - w1[id];
-    }
-  }
-  for (std::size_t i = k; i-- > 0;) {  // children after their parents
-    const std::uint32_t up = o.parent[i];
-    if (up == Preorder::kNone) continue;
-    o.end[up] = std::max(o.end[up], o.end[i]);
-    Box& b = o.box[up];
-    const Box& c = o.box[i];
-    b = {std::min(b.x0, c.x0), std::max(b.x1, c.x1), std::min(b.y0, c.y0), std::max(b.y1, c.y1)};
-  }
-  return o;
-}
-
-// Path maxima from point `from` over the changed trees in one matroid,
-// never entering one of its roots (a depot for M1, a terminal for M2): the
-// points of from's side of class 0, by position, stamped with `now`.
-struct Local {
-  std::vector<std::int64_t> value;
-  std::vector<std::size_t> arg;
-  std::vector<Mask> crossed;
-  std::vector<std::uint32_t> stamp;
-  std::vector<VertexId> visited;
-  std::uint32_t now = 0;
-  bool everything = false;  // `from` is a root: its side is the whole forest
-  explicit Local(std::size_t nv) : value(nv), arg(nv), crossed(nv), stamp(nv, 0) {}
-  bool at(std::uint32_t i) const { return i != Preorder::kNone && stamp[i] == now; }
-  // Position i reached from position q over an edge (id, bit, split s).
-  void step(std::uint32_t i, std::uint32_t q, std::size_t id, Mask bit, std::int64_t s,
-            VertexId v) {
-    const bool higher = !bit && s > value[q];
-    stamp[i] = now;
-    visited.push_back(v);
-    value[i] = higher ? s : value[q];
-    arg[i] = higher ? id : arg[q];
-    crossed[i] = static_cast<Mask>(crossed[q] | bit);
-  }
-};
-
-// Both sides of `from` in one walk of its tree (m1: M1's, never entering a
-// depot; m2: M2's, never entering a terminal): up from `from` to its
-// depot, and from each point on the way down into its other subtrees, in
-// preorder. A subtree whose box lies at or beyond `reach2` (squared, in
-// squared units, scaled by scale2) of `near` is passed over: it holds no
-// point that matters. Past a terminal a subtree is on M1's side alone.
-class Walker {
- public:
-  Walker(const Preorder& o, std::size_t m) : o_(o), m_(m) {}
-  void walk(VertexId from, Point near, double scale2, double reach2, Local& m1, Local& m2) {
-    near_ = near, scale2_ = scale2, reach2_ = reach2;
-    ++m1.now, ++m2.now;
-    m1.everything = from < m_, m2.everything = terminal(from);
-    m1.visited.assign(1, from), m2.visited.assign(1, from);
-    const std::uint32_t a = o_.pos[from];
-    for (Local* l : {&m1, &m2}) {
-      if (l->everything) continue;
-      l->stamp[a] = l->now;
-      l->value[a] = kCfEmptyPath, l->arg[a] = kNoId, l->crossed[a] = 0;
-    }
-    down(a + 1, o_.end[a], m1, m2);
-    for (std::uint32_t c = a; o_.parent[c] != Preorder::kNone;) {
-      const std::uint32_t p = o_.parent[c];
-      const VertexId v = o_.vert[p];
-      const bool in1 = m1.at(c) && v >= m_, in2 = m2.at(c) && !terminal(v);
-      if (!in1 && !in2) break;
-      if (in1) m1.step(p, c, o_.edge[c], o_.bit[c], o_.s1[c], v);
-      if (in2) m2.step(p, c, o_.edge[c], o_.bit[c], o_.s2[c], v);
-      down(p + 1, c, m1, m2);
-      down(o_.end[c], o_.end[p], m1, m2);
-      c = p;
-    }
-  }
-
- private:
-  bool terminal(VertexId v) const { return v >= m_ && v < 2 * m_; }
-  // Positions [lo, hi): whole subtrees below points already reached.
-  void down(std::uint32_t lo, std::uint32_t hi, Local& m1, Local& m2) const {
-    for (std::uint32_t i = lo; i < hi;) {
-      const std::uint32_t q = o_.parent[i];
-      const VertexId v = o_.vert[i];
-      const bool in1 = m1.at(q), in2 = m2.at(q) && !terminal(v);
-      if ((!in1 && !in2) || o_.box[i].squared_distance(near_) * scale2_ >= reach2_) {
-        i = o_.end[i];
-        continue;
-      }
-      if (in1) m1.step(i, q, o_.edge[i], o_.bit[i], o_.s1[i], v);
-      if (in2) m2.step(i, q, o_.edge[i], o_.bit[i], o_.s2[i], v);
-      ++i;
-    }
-  }
-
-  const Preorder& o_;
-  const std::size_t m_;
-  Point near_{};
-  double scale2_ = 1.0, reach2_ = 0.0;
 };
 
 // The check of one forest with its new edges: the changed trees indexed
@@ -308,7 +85,7 @@ class LocalCheck {
       top2_ = std::max(top2_, index_.top2[d]);
     }
     all_ = static_cast<Mask>((1u << fresh.size()) - 1);
-    order_ = preorder(trees_, index_, g_, m_, w1_, bit_);
+    order_ = cf_preorder(trees_, index_, g_, m_, w1_, bit_);
     return true;
   }
 

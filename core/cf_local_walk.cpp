@@ -1,0 +1,126 @@
+// The local step's geometry (the points by x and on a grid) and the
+// changed trees in preorder (docs/incremental.md, "The local certificate").
+#include <algorithm>
+#include <cmath>
+
+#include "core/cf_internal.hpp"
+#include "core/cf_local_walk.hpp"
+
+namespace uavroute::detail {
+
+CfLocalGeometry::CfLocalGeometry(const CfPoints& p) {
+  const std::size_t nv = p.size();
+  at.resize(nv);
+  for (VertexId v = 0; v < nv; ++v)
+    at[v] = p.at(v);
+  // By x (ties by vertex): counted into nv buckets of equal width, then
+  // each bucket sorted (O(N) for points of bounded density, the case of a
+  // mission; O(N log N) when most points share a few buckets, e.g. a
+  // survey line with one point far to its side).
+  by_x.resize(nv);
+  double lo = 0.0, hi = 0.0;
+  for (VertexId v = 0; v < nv; ++v) {
+    lo = v == 0 ? at[v].x : std::min(lo, at[v].x);
+    hi = v == 0 ? at[v].x : std::max(hi, at[v].x);
+  }
+  double width = (hi - lo) / static_cast<double>(nv);
+  if (!(width > 0.0) || !std::isfinite(width)) width = 1.0;  // one x, or a subnormal spread
+  auto bucket = [&](VertexId v) {
+    return std::min(nv - 1, static_cast<std::size_t>((at[v].x - lo) / width));
+  };
+  std::vector<std::size_t> start(nv + 1, 0);
+  for (VertexId v = 0; v < nv; ++v)
+    ++start[bucket(v) + 1];
+  for (std::size_t b = 0; b < nv; ++b)
+    start[b + 1] += start[b];
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  for (VertexId v = 0; v < nv; ++v)
+    by_x[next[bucket(v)]++] = v;
+  const auto by_x_then_vertex = [&](VertexId a, VertexId b) {
+    return at[a].x < at[b].x || (at[a].x == at[b].x && a < b);
+  };
+  for (std::size_t b = 0; b < nv; ++b) {
+    if (start[b + 1] - start[b] > 1) {
+      std::sort(by_x.begin() + static_cast<std::ptrdiff_t>(start[b]),
+                by_x.begin() + static_cast<std::ptrdiff_t>(start[b + 1]), by_x_then_vertex);
+    }
+  }
+  xs.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i)
+    xs[i] = at[by_x[i]].x;
+  // The grid, by a counting sort of the cells in row order (a row's cells
+  // are consecutive, so a box's row is one range).
+  if (nv == 0) return;
+  double ylo = at[0].y, yhi = at[0].y;
+  for (VertexId v = 0; v < nv; ++v)
+    ylo = std::min(ylo, at[v].y), yhi = std::max(yhi, at[v].y);
+  side =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(nv) / 2.0)));
+  x0 = lo, y0 = ylo;
+  cell = std::max(hi - lo, yhi - ylo) / static_cast<double>(side);
+  if (!(cell > 0.0) || !std::isfinite(cell)) cell = 1.0;
+  std::vector<std::size_t> of(nv);
+  cell_start.assign(side * side + 1, 0);
+  for (VertexId v = 0; v < nv; ++v) {
+    const Box b = box(at[v], 0.0);
+    of[v] = b.j0 * side + b.i0;
+    ++cell_start[of[v] + 1];
+  }
+  for (std::size_t c = 0; c < side * side; ++c)
+    cell_start[c + 1] += cell_start[c];
+  std::vector<std::size_t> put(cell_start.begin(), cell_start.end() - 1);
+  by_cell.resize(nv);
+  for (VertexId v = 0; v < nv; ++v)
+    by_cell[put[of[v]]++] = v;
+}
+
+Preorder cf_preorder(const CfTrees& trees, const CfLocalIndex& index, const CfLocalGeometry& g,
+                     std::size_t m, const std::vector<std::int64_t>& w1,
+                     const std::vector<Mask>& bits) {
+  Preorder o;
+  o.pos.assign(g.at.size(), Preorder::kNone);
+  const std::size_t n = trees.members.size();
+  o.vert.reserve(n), o.parent.reserve(n), o.edge.reserve(n);
+  std::vector<VertexId> stack;
+  for (VertexId d = 0; d < m; ++d) {
+    if (!trees.member[d]) continue;
+    stack.assign(1, d);
+    while (!stack.empty()) {
+      const VertexId v = stack.back();
+      stack.pop_back();
+      const VertexId up = index.up1[v];
+      o.pos[v] = static_cast<std::uint32_t>(o.vert.size());
+      o.vert.push_back(v);
+      o.parent.push_back(up == kNoVertex ? Preorder::kNone : o.pos[up]);
+      o.edge.push_back(up == kNoVertex ? kNoId : trees.pe1[v]);
+      const auto [lo, hi] = trees.around(v);
+      for (auto it = lo; it != hi; ++it) {
+        if (it->first != up) stack.push_back(it->first);
+      }
+    }
+  }
+  const std::size_t k = o.vert.size();
+  o.end.resize(k), o.bit.resize(k), o.s1.resize(k), o.s2.resize(k), o.box.resize(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    const Point at = g.at[o.vert[i]];
+    o.box[i] = {at.x, at.x, at.y, at.y};
+    o.end[i] = static_cast<std::uint32_t>(i + 1);
+    const std::size_t id = o.edge[i];
+    if (id == kNoId) {
+      o.bit[i] = 0, o.s1[i] = o.s2[i] = kCfEmptyPath;
+    } else {
+      o.bit[i] = bits[id], o.s1[i] = w1[id], o.s2[i] = trees.units[id] - w1[id];
+    }
+  }
+  for (std::size_t i = k; i-- > 0;) {  // children after their parents
+    const std::uint32_t up = o.parent[i];
+    if (up == Preorder::kNone) continue;
+    o.end[up] = std::max(o.end[up], o.end[i]);
+    Box& b = o.box[up];
+    const Box& c = o.box[i];
+    b = {std::min(b.x0, c.x0), std::max(b.x1, c.x1), std::min(b.y0, c.y0), std::max(b.y1, c.y1)};
+  }
+  return o;
+}
+
+}  // namespace uavroute::detail
