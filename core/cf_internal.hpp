@@ -58,13 +58,15 @@ struct CfLocalGeometry {
   std::vector<Point> at;       // per vertex
   std::vector<VertexId> by_x;  // vertices by x
   std::vector<double> xs;      // their x
-  // A uniform grid of side cells (about two points each) over the points'
-  // bounding square: cell (i, j) at row j holds by_cell[cell_start[j·side
-  // + i] .. cell_start[j·side + i + 1]).
+  // A uniform grid of side × side cells (about two cells a point) over the
+  // points' bounding square: cell (i, j) at row j holds
+  // by_cell[cell_start[j·side + i] .. cell_start[j·side + i + 1]); the
+  // points of row j lie within [row_lo[j], row_hi[j]] in y.
   double x0 = 0.0, y0 = 0.0, cell = 1.0;
   std::size_t side = 1;
   std::vector<std::size_t> cell_start;
   std::vector<VertexId> by_cell;
+  std::vector<double> row_lo, row_hi;
   explicit CfLocalGeometry(const CfPoints& p);
   // The cells meeting the square of half-width r about c: columns
   // [i0, i1], rows [j0, j1]. A point's cell is box(it, 0); the cell of
@@ -73,25 +75,35 @@ struct CfLocalGeometry {
     std::size_t i0, i1, j0, j1;
     std::size_t cells() const { return (i1 - i0 + 1) * (j1 - j0 + 1); }
   };
+  std::size_t column(double x) const { return at_most((x - x0) / cell); }
   Box box(Point c, double r) const {
-    const auto at_most = [&](double v) {
-      if (!(v > 0.0)) return std::size_t{0};
-      return v >= static_cast<double>(side - 1) ? side - 1 : static_cast<std::size_t>(v);
-    };
-    return {at_most((c.x - r - x0) / cell), at_most((c.x + r - x0) / cell),
-            at_most((c.y - r - y0) / cell), at_most((c.y + r - y0) / cell)};
+    return {column(c.x - r), column(c.x + r), at_most((c.y - r - y0) / cell),
+            at_most((c.y + r - y0) / cell)};
   }
-  // Every point of box b to f (a superset of those within r of c for
-  // b = box(c, r)), until f returns false; false then.
+  // Every point within r of c to f, and some beyond (in each row of
+  // box(c, r), the columns within r of c at that row's least distance in
+  // y, widened far beyond the rounding of the square root), until f
+  // returns false; false then.
   template <class F>
-  bool each_in(const Box& b, F&& f) const {
+  bool each_near(Point c, double r, F&& f) const {
+    const Box b = box(c, r);
     for (std::size_t j = b.j0; j <= b.j1; ++j) {
-      const std::size_t lo = cell_start[j * side + b.i0], hi = cell_start[j * side + b.i1 + 1];
+      const double dy = std::max(std::max(row_lo[j] - c.y, c.y - row_hi[j]), 0.0);
+      if (!(dy <= r)) continue;  // beyond r, or an empty row
+      const double h = std::sqrt(std::max(0.0, r * r - dy * dy)) + 1e-6 * r;
+      const std::size_t lo = cell_start[j * side + column(c.x - h)];
+      const std::size_t hi = cell_start[j * side + column(c.x + h) + 1];
       for (std::size_t k = lo; k < hi; ++k) {
         if (!f(by_cell[k])) return false;
       }
     }
     return true;
+  }
+
+ private:
+  std::size_t at_most(double v) const {
+    if (!(v > 0.0)) return 0;
+    return v >= static_cast<double>(side - 1) ? side - 1 : static_cast<std::size_t>(v);
   }
 };
 /// `index` is the kept index of `forest` but for the trees of the `fresh`

@@ -108,12 +108,13 @@ class LocalCheck {
     // path of any point).
     // (A margin far above the rounding of the distances: a point that
     // pair() would not pass over lies in the box.)
-    const CfLocalGeometry::Box near = g_.box(g_.at[a], far / scale_ * (1.0 + 1e-9));
+    const double within = far / scale_ * (1.0 + 1e-9);
+    const CfLocalGeometry::Box near = g_.box(g_.at[a], within);
     const std::size_t sides = (max1_.everything ? p_.size() : max1_.visited.size()) +
                               (max2_.everything ? p_.size() : max2_.visited.size()) +
                               sources_.size();
     if (near.cells() * p_.size() < sides * g_.side * g_.side) {
-      return g_.each_in(near, [&](VertexId b) { return pair(b, checked, blame); });
+      return g_.each_near(g_.at[a], within, [&](VertexId b) { return pair(b, checked, blame); });
     }
     // The points on a's side of class 0 in either tree (every point when a
     // is that class), then the others: their paths pass class 0 in both,

@@ -2,6 +2,7 @@
 // changed trees in preorder (docs/incremental.md, "The local certificate").
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/cf_internal.hpp"
 #include "core/cf_local_walk.hpp"
@@ -55,7 +56,7 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) {
   for (VertexId v = 0; v < nv; ++v)
     ylo = std::min(ylo, at[v].y), yhi = std::max(yhi, at[v].y);
   side =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(static_cast<double>(nv) / 2.0)));
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(2.0 * static_cast<double>(nv))));
   x0 = lo, y0 = ylo;
   cell = std::max(hi - lo, yhi - ylo) / static_cast<double>(side);
   if (!(cell > 0.0) || !std::isfinite(cell)) cell = 1.0;
@@ -70,8 +71,13 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) {
     cell_start[c + 1] += cell_start[c];
   std::vector<std::size_t> put(cell_start.begin(), cell_start.end() - 1);
   by_cell.resize(nv);
-  for (VertexId v = 0; v < nv; ++v)
+  row_lo.assign(side, std::numeric_limits<double>::infinity());
+  row_hi.assign(side, -std::numeric_limits<double>::infinity());
+  for (VertexId v = 0; v < nv; ++v) {
     by_cell[put[of[v]]++] = v;
+    const std::size_t j = of[v] / side;
+    row_lo[j] = std::min(row_lo[j], at[v].y), row_hi[j] = std::max(row_hi[j], at[v].y);
+  }
 }
 
 Preorder cf_preorder(const CfTrees& trees, const CfLocalIndex& index, const CfLocalGeometry& g,

@@ -239,7 +239,7 @@ TEST_CASE("cf local geometry: a box holds every point within its reach", "[cf]")
       const Point at = q % 2 ? g.at[rng() % p.size()] : Point{1e3 * c(rng), 1e3 * c(rng)};
       const double r = q % 5 == 0 ? 0.0 : std::pow(10.0, 4.0 * c(rng));
       std::vector<int> seen(p.size(), 0);
-      g.each_in(g.box(at, r), [&](VertexId v) {
+      g.each_near(at, r, [&](VertexId v) {
         ++seen[v];
         return true;
       });
