@@ -55,9 +55,7 @@ std::vector<Edge> cf_violations(const CfPoints& p, const std::vector<Edge>& fore
 /// counts the pairs examined.
 /// `geometry` is the instance's (built once for every call on it).
 struct CfLocalGeometry {
-  std::vector<Point> at;       // per vertex
-  std::vector<VertexId> by_x;  // vertices by x
-  std::vector<double> xs;      // their x
+  std::vector<Point> at;  // per vertex
   // A uniform grid of side × side cells (about two cells a point) over the
   // points' bounding square: cell (i, j) at row j holds
   // by_cell[cell_start[j·side + i] .. cell_start[j·side + i + 1]); the
@@ -76,9 +74,9 @@ struct CfLocalGeometry {
     std::size_t cells() const { return (i1 - i0 + 1) * (j1 - j0 + 1); }
   };
   std::size_t column(double x) const { return at_most((x - x0) / cell); }
+  std::size_t row(double y) const { return at_most((y - y0) / cell); }
   Box box(Point c, double r) const {
-    return {column(c.x - r), column(c.x + r), at_most((c.y - r - y0) / cell),
-            at_most((c.y + r - y0) / cell)};
+    return {column(c.x - r), column(c.x + r), row(c.y - r), row(c.y + r)};
   }
   // Every point within r of c to f, and some beyond (in each row of
   // box(c, r), the columns within r of c at that row's least distance in
@@ -98,6 +96,39 @@ struct CfLocalGeometry {
       }
     }
     return true;
+  }
+
+  // The points cell ring by cell ring about c's cell (ring r: the cells r
+  // columns or rows away) to f, until stop(d) holds for d at most the
+  // distance from c to any point of the rings left (a cell's points lie
+  // in it up to a rounding far below the margin).
+  template <class F, class S>
+  void each_by_rings(Point c, F&& f, S&& stop) const {
+    const auto ci = static_cast<std::ptrdiff_t>(column(c.x)),
+               cj = static_cast<std::ptrdiff_t>(row(c.y));
+    const auto n = static_cast<std::ptrdiff_t>(side);
+    const auto cells = [&](std::ptrdiff_t j, std::ptrdiff_t i0, std::ptrdiff_t i1) {
+      if (j < 0 || j >= n) return;
+      i0 = std::max<std::ptrdiff_t>(i0, 0), i1 = std::min(i1, n - 1);
+      if (i0 > i1) return;
+      const std::size_t row_at = static_cast<std::size_t>(j) * side;
+      for (std::size_t k = cell_start[row_at + static_cast<std::size_t>(i0)];
+           k < cell_start[row_at + static_cast<std::size_t>(i1) + 1]; ++k)
+        f(by_cell[k]);
+    };
+    for (std::ptrdiff_t r = 0; r <= n; ++r) {
+      if (r >= 2 && stop((static_cast<double>(r - 1) - 1e-9) * cell)) return;
+      if (r == 0) {
+        cells(cj, ci, ci);
+        continue;
+      }
+      cells(cj - r, ci - r, ci + r);
+      cells(cj + r, ci - r, ci + r);
+      for (std::ptrdiff_t j = cj - r + 1; j <= cj + r - 1; ++j) {
+        cells(j, ci - r, ci - r);
+        cells(j, ci + r, ci + r);
+      }
+    }
   }
 
  private:

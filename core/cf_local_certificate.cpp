@@ -142,15 +142,8 @@ class LocalCheck {
         splits_.matters(std::max(index_.max1[a], top1_), std::max(index_.max2[a], top2_),
                         trees_.cross1[a], trees_.cross2[a], wr_);
     if (t <= 0) return true;
-    const double reach = (static_cast<double>(t) + 1.0) / scale_;
-    const auto lo = std::lower_bound(g_.xs.begin(), g_.xs.end(), g_.at[a].x - reach);
-    const auto hi = std::upper_bound(g_.xs.begin(), g_.xs.end(), g_.at[a].x + reach);
-    for (auto it = lo; it != hi; ++it) {
-      if (!pair(g_.by_x[static_cast<std::size_t>(it - g_.xs.begin())], checked, blame)) {
-        return false;
-      }
-    }
-    return true;
+    const double reach = (static_cast<double>(t) + 1.0) / scale_ * (1.0 + 1e-9);
+    return g_.each_near(g_.at[a], reach, [&](VertexId b) { return pair(b, checked, blame); });
   }
 
   // The splits near `target` that every pair checked allows. When there

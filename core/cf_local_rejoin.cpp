@@ -57,29 +57,20 @@ Edge lightest_between(const CfPoints& p, const std::vector<VertexId>& from,
 }
 
 // The lightest pair from `from` to a point with no label (of another
-// tree): from each point outwards in x order (g.by_x), stopping on either
-// side once the gap in x alone is longer than the best pair so far.
+// tree): from each point outwards ring by ring of the grid (g), stopping
+// once the rings left lie farther than the best pair so far.
 Edge lightest_to_rest(const CfPoints& p, const CfLocalGeometry& g,
                       const std::vector<VertexId>& from, const std::vector<int>& label) {
   Edge best{kNoVertex, kNoVertex, 0.0};
   double best2 = 0.0;
-  std::vector<std::size_t> rank(from.size());
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    const Point pa = g.at[from[i]];
-    const auto at = std::lower_bound(g.xs.begin(), g.xs.end(), pa.x);
-    const auto mid = static_cast<std::size_t>(at - g.xs.begin());
-    auto far = [&](std::size_t k) {
-      const double dx = g.xs[k] - pa.x;
-      return best.u != kNoVertex && dx * dx > best2;
-    };
-    for (std::size_t k = mid; k < g.xs.size() && !far(k); ++k) {
-      const VertexId b = g.by_x[k];
-      if (label[b] < 0) consider_pair(p, from[i], b, pa, g.at[b], best, best2);
-    }
-    for (std::size_t k = mid; k-- > 0 && !far(k);) {
-      const VertexId b = g.by_x[k];
-      if (label[b] < 0) consider_pair(p, from[i], b, pa, g.at[b], best, best2);
-    }
+  for (VertexId a : from) {
+    const Point pa = g.at[a];
+    g.each_by_rings(
+        pa,
+        [&](VertexId b) {
+          if (label[b] < 0) consider_pair(p, a, b, pa, g.at[b], best, best2);
+        },
+        [&](double gap) { return best.u != kNoVertex && gap * gap > best2; });
   }
   return best;
 }

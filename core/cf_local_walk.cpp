@@ -14,57 +14,23 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) {
   at.resize(nv);
   for (VertexId v = 0; v < nv; ++v)
     at[v] = p.at(v);
-  // By x (ties by vertex): counted into nv buckets of equal width, then
-  // each bucket sorted (O(N) for points of bounded density, the case of a
-  // mission; O(N log N) when most points share a few buckets, e.g. a
-  // survey line with one point far to its side).
-  by_x.resize(nv);
-  double lo = 0.0, hi = 0.0;
-  for (VertexId v = 0; v < nv; ++v) {
-    lo = v == 0 ? at[v].x : std::min(lo, at[v].x);
-    hi = v == 0 ? at[v].x : std::max(hi, at[v].x);
-  }
-  double width = (hi - lo) / static_cast<double>(nv);
-  if (!(width > 0.0) || !std::isfinite(width)) width = 1.0;  // one x, or a subnormal spread
-  auto bucket = [&](VertexId v) {
-    return std::min(nv - 1, static_cast<std::size_t>((at[v].x - lo) / width));
-  };
-  std::vector<std::size_t> start(nv + 1, 0);
-  for (VertexId v = 0; v < nv; ++v)
-    ++start[bucket(v) + 1];
-  for (std::size_t b = 0; b < nv; ++b)
-    start[b + 1] += start[b];
-  std::vector<std::size_t> next(start.begin(), start.end() - 1);
-  for (VertexId v = 0; v < nv; ++v)
-    by_x[next[bucket(v)]++] = v;
-  const auto by_x_then_vertex = [&](VertexId a, VertexId b) {
-    return at[a].x < at[b].x || (at[a].x == at[b].x && a < b);
-  };
-  for (std::size_t b = 0; b < nv; ++b) {
-    if (start[b + 1] - start[b] > 1) {
-      std::sort(by_x.begin() + static_cast<std::ptrdiff_t>(start[b]),
-                by_x.begin() + static_cast<std::ptrdiff_t>(start[b + 1]), by_x_then_vertex);
-    }
-  }
-  xs.resize(nv);
-  for (std::size_t i = 0; i < nv; ++i)
-    xs[i] = at[by_x[i]].x;
   // The grid, by a counting sort of the cells in row order (a row's cells
   // are consecutive, so a box's row is one range).
   if (nv == 0) return;
-  double ylo = at[0].y, yhi = at[0].y;
-  for (VertexId v = 0; v < nv; ++v)
+  double xlo = at[0].x, xhi = at[0].x, ylo = at[0].y, yhi = at[0].y;
+  for (VertexId v = 0; v < nv; ++v) {
+    xlo = std::min(xlo, at[v].x), xhi = std::max(xhi, at[v].x);
     ylo = std::min(ylo, at[v].y), yhi = std::max(yhi, at[v].y);
+  }
   side =
       std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(2.0 * static_cast<double>(nv))));
-  x0 = lo, y0 = ylo;
-  cell = std::max(hi - lo, yhi - ylo) / static_cast<double>(side);
-  if (!(cell > 0.0) || !std::isfinite(cell)) cell = 1.0;
+  x0 = xlo, y0 = ylo;
+  cell = std::max(xhi - xlo, yhi - ylo) / static_cast<double>(side);
+  if (!(cell > 0.0) || !std::isfinite(cell)) cell = 1.0;  // one point, or a subnormal spread
   std::vector<std::size_t> of(nv);
   cell_start.assign(side * side + 1, 0);
   for (VertexId v = 0; v < nv; ++v) {
-    const Box b = box(at[v], 0.0);
-    of[v] = b.j0 * side + b.i0;
+    of[v] = row(at[v].y) * side + column(at[v].x);
     ++cell_start[of[v] + 1];
   }
   for (std::size_t c = 0; c < side * side; ++c)

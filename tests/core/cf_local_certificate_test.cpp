@@ -4,8 +4,8 @@
 // and, when there is one, the same splits. The local check visits only the
 // pairs that can bound the free edges (a grid query about each point
 // below them, walks that pass over subtrees out of reach); the oracle
-// walks every pair's paths. Also the grid of CfLocalGeometry against a
-// scan of every point.
+// walks every pair's paths. Also the grid of CfLocalGeometry (a disk's
+// points, and the rings about a point) against a scan of every point.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -206,7 +206,7 @@ TEST_CASE("cf local certificate: the same splits as every pair's system", "[cf][
   CHECK(refused > 0);
 }
 
-TEST_CASE("cf local geometry: a box holds every point within its reach", "[cf]") {
+TEST_CASE("cf local geometry: the grid finds every point within reach", "[cf]") {
   std::mt19937_64 rng(7);
   for (int layout = 0; layout < 5; ++layout) {
     CfPoints p;
@@ -247,6 +247,23 @@ TEST_CASE("cf local geometry: a box holds every point within its reach", "[cf]")
         INFO("layout " << layout << " query " << q << " vertex " << v);
         REQUIRE(seen[v] <= 1);
         if (squared_distance(at, g.at[v]) <= r * r) REQUIRE(seen[v] == 1);
+      }
+      // Ring by ring: each point once, and when the rings stop at d, every
+      // point left is at least d away.
+      std::vector<int> ringed(p.size(), 0);
+      double stopped = -1.0;
+      g.each_by_rings(
+          at, [&](VertexId v) { ++ringed[v]; },
+          [&](double d) {
+            if (d < r) return false;
+            stopped = d;
+            return true;
+          });
+      for (VertexId v = 0; v < p.size(); ++v) {
+        INFO("layout " << layout << " query " << q << " vertex " << v << " stopped " << stopped);
+        REQUIRE(ringed[v] <= 1);
+        if (stopped < 0.0) REQUIRE(ringed[v] == 1);
+        if (ringed[v] == 0) REQUIRE(distance(at, g.at[v]) >= stopped);
       }
     }
   }
