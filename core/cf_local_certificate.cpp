@@ -77,7 +77,24 @@ class LocalCheck {
       if (!below(e, fresh[i], false) || !below(e, fresh[i], true)) return false;
       if (sources_.size() > max_sources) return false;  // too wide to be local
     }
-    std::sort(sources_.begin(), sources_.end());
+    // Nearest the new edges' ends first: their short pairs bound the new
+    // splits soonest, and every later source's distance bound is tighter
+    // for it. A pair of two sources is checked at the first one taken.
+    std::vector<std::pair<double, VertexId>> by_near;
+    by_near.reserve(sources_.size());
+    for (VertexId v : sources_) {
+      double d2 = std::numeric_limits<double>::infinity();
+      for (std::size_t f : fresh) {
+        d2 = std::min({d2, squared_distance(g_.at[v], g_.at[forest_[f].u]),
+                       squared_distance(g_.at[v], g_.at[forest_[f].v])});
+      }
+      by_near.emplace_back(d2, v);
+    }
+    std::sort(by_near.begin(), by_near.end());
+    for (std::size_t i = 0; i < by_near.size(); ++i) {
+      sources_[i] = by_near[i].second;
+      source_[sources_[i]] = static_cast<std::uint32_t>(i + 1);
+    }
     // The largest split beside the new edges on any root path: every edge
     // is some point's parent edge, and its tree's top holds it.
     for (std::size_t d = 0; d < m_; ++d) {
@@ -174,7 +191,7 @@ class LocalCheck {
     while (!stack.empty()) {
       const VertexId v = stack.back();
       stack.pop_back();
-      if (!source_[v]) source_[v] = 1, sources_.push_back(v);
+      if (!source_[v]) source_[v] = 1, sources_.push_back(v);  // ranked in prepare()
       const auto [lo, hi] = trees_.around(v);
       for (auto it = lo; it != hi; ++it) {
         if (up[it->first] == v) stack.push_back(it->first);
@@ -225,7 +242,7 @@ class LocalCheck {
     done_[b] = tick_;
     const Point pa = g_.at[a_], pb = g_.at[b];
     if (squared_distance(pa, pb) * scale2_ >= far2_) return true;
-    if (b == a_ || (source_[b] && b < a_) || cf_loop(p_, a_, b)) return true;
+    if (b == a_ || (source_[b] && source_[b] < source_[a_]) || cf_loop(p_, a_, b)) return true;
     const PathMax q1 = path(b, false), q2 = path(b, true);
     const Mask x1 = q1.crossed, x2 = q2.crossed;
     if (!x1 && !x2) return true;  // both paths avoid the new edges: certified as they were
@@ -268,8 +285,8 @@ class LocalCheck {
   std::vector<std::pair<PathMax, bool>> carriers_;  // by tag: a path's maximum, in M2
   std::vector<std::int64_t> wr_;
   Local max1_, max2_;
-  Preorder order_;  // the changed trees
-  std::vector<char> source_;
+  Preorder order_;                     // the changed trees
+  std::vector<std::uint32_t> source_;  // per vertex: 1 + its rank among the sources, 0 if none
   std::vector<VertexId> sources_;
   std::int64_t top1_ = kCfEmptyPath, top2_ = kCfEmptyPath;
   Mask all_ = 0;
