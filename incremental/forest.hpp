@@ -122,7 +122,7 @@ class IncrementalForest {
   // What remove() works with (forest_remove.cpp): the pieces left behind.
   struct Pieces {
     std::size_t large = 0;  // the piece never walked to its end: unlabelled
-    std::vector<std::pair<VertexId, std::size_t>> labelled;  // (vertex, piece), sorted
+    std::vector<std::pair<VertexId, std::size_t>> labelled;  // (vertex, piece), by piece
   };
   void drop_vertex(VertexId v);
   Pieces label_pieces(VertexId v, const std::vector<VertexId>& nbrs);
@@ -140,6 +140,7 @@ class IncrementalForest {
   std::vector<VertexId> touched_;
   std::vector<std::uint32_t> mark_;
   std::uint32_t stamp_ = 0;
+  std::vector<std::size_t> piece_;  // per slot marked by label_pieces: its piece
 };
 
 }  // namespace uavroute

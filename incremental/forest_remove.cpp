@@ -79,25 +79,23 @@ IncrementalForest::Pieces IncrementalForest::label_pieces(VertexId v,
   for (std::size_t i = 0; i < d; ++i) {
     if (!frontier[i].empty()) pieces.large = i;
   }
-  // Labels of the finished pieces, in a sorted side table (marks say which
-  // slots have one); unmarked vertices belong to the large piece.
+  // Labels of the finished pieces, per slot (marks say which slots have
+  // one); unmarked vertices belong to the large piece.
   ++stamp_;
+  if (piece_.size() < slots_.size()) piece_.resize(slots_.size());
   for (std::size_t i = 0; i < d; ++i) {
     if (i == pieces.large) continue;
     for (VertexId x : members[i]) {
       mark_[x] = stamp_;
+      piece_[x] = i;
       pieces.labelled.emplace_back(x, i);
     }
   }
-  std::sort(pieces.labelled.begin(), pieces.labelled.end());
   return pieces;
 }
 
 std::size_t IncrementalForest::piece_of(const Pieces& pieces, VertexId x) const {
-  if (mark_[x] != stamp_) return pieces.large;
-  return std::lower_bound(pieces.labelled.begin(), pieces.labelled.end(),
-                          std::make_pair(x, std::size_t{0}))
-      ->second;
+  return mark_[x] != stamp_ ? pieces.large : piece_[x];
 }
 
 void IncrementalForest::rehang_pieces(const Pieces& pieces, VertexId v_parent,
