@@ -53,7 +53,12 @@ std::vector<Edge> cf_violations(const CfPoints& p, const std::vector<Edge>& fore
 /// those whose path maxima set the bounds on a contradiction of the new
 /// splits' system, if any (freeing them too may succeed). `checked`
 /// counts the pairs examined.
-/// `geometry` is the instance's (built once for every call on it).
+/// `geometry` is the instance's (built once for every call on it);
+/// `counts`, when given, what the check did (for the tests).
+struct CfLocalCounts {
+  std::size_t by_grid = 0;  // sources whose pairs came from the grid
+  std::size_t pruned = 0;   // subtrees the walks passed over
+};
 struct CfLocalGeometry {
   std::vector<Point> at;  // per vertex
   // A uniform grid of side × side cells (about two cells a point) over the
@@ -71,12 +76,18 @@ struct CfLocalGeometry {
   // every point in the square is in the box (each step is monotone).
   struct Box {
     std::size_t i0, i1, j0, j1;
-    std::size_t cells() const { return (i1 - i0 + 1) * (j1 - j0 + 1); }
   };
   std::size_t column(double x) const { return at_most((x - x0) / cell); }
   std::size_t row(double y) const { return at_most((y - y0) / cell); }
   Box box(Point c, double r) const {
     return {column(c.x - r), column(c.x + r), row(c.y - r), row(c.y + r)};
+  }
+  // The points in box b (one step a row).
+  std::size_t count(const Box& b) const {
+    std::size_t n = 0;
+    for (std::size_t j = b.j0; j <= b.j1; ++j)
+      n += cell_start[j * side + b.i1 + 1] - cell_start[j * side + b.i0];
+    return n;
   }
   // Every point within r of c to f, and some beyond (in each row of
   // box(c, r), the columns within r of c at that row's least distance in
@@ -116,7 +127,7 @@ struct CfLocalGeometry {
            k < cell_start[row_at + static_cast<std::size_t>(i1) + 1]; ++k)
         f(by_cell[k]);
     };
-    for (std::ptrdiff_t r = 0; r <= n; ++r) {
+    for (std::ptrdiff_t r = 0; r < n; ++r) {  // ring n - 1 reaches every cell
       if (r >= 2 && stop((static_cast<double>(r - 1) - 1e-9) * cell)) return;
       if (r == 0) {
         cells(cj, ci, ci);
@@ -146,7 +157,7 @@ bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& geometry,
                         const std::vector<std::size_t>& fresh, double scale,
                         std::size_t max_sources, std::size_t& checked, CfLocalIndex& index,
                         std::uint32_t changed_tree, std::vector<std::size_t>* blame = nullptr,
-                        bool* infeasible = nullptr);
+                        bool* infeasible = nullptr, CfLocalCounts* counts = nullptr);
 
 /// The forest of a common basis of the candidates, with its split.
 ConstrainedForest cf_forest_of(const CfPoints& p, const std::vector<Edge>& cand,

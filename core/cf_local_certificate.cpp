@@ -103,10 +103,11 @@ class LocalCheck {
     }
     all_ = static_cast<Mask>((1u << fresh.size()) - 1);
     order_ = cf_preorder(trees_, index_, g_, m_, w1_, bit_);
-    return true;
+    return order_.vert.size() == trees_.members.size();  // every changed tree laid out
   }
 
   const std::vector<VertexId>& sources() const { return sources_; }
+  const CfLocalCounts& counts() const { return counts_; }
 
   // Every pair at source a that a new edge separates; false when one fails
   // whatever the splits (its old edges' maxima, if to blame, in `blame`).
@@ -119,18 +120,18 @@ class LocalCheck {
     far2_ = far * far;
     // The walks skip the subtrees beyond that: pair() passes over their
     // points before asking whether they were reached.
-    Walker(order_, m_).walk(a, g_.at[a], scale2_, far2_, max1_, max2_);
+    Walker(order_, m_, counts_.pruned).walk(a, g_.at[a], scale2_, far2_, max1_, max2_);
     // Near enough, the points within that distance of a are fewer than its
     // sides: every pair that can matter is among them (pair() sees the
     // path of any point).
     // (A margin far above the rounding of the distances: a point that
     // pair() would not pass over lies in the box.)
     const double within = far / scale_ * (1.0 + 1e-9);
-    const CfLocalGeometry::Box near = g_.box(g_.at[a], within);
     const std::size_t sides = (max1_.everything ? p_.size() : max1_.visited.size()) +
                               (max2_.everything ? p_.size() : max2_.visited.size()) +
                               sources_.size();
-    if (near.cells() * p_.size() < sides * g_.side * g_.side) {
+    if (g_.count(g_.box(g_.at[a], within)) < sides) {
+      ++counts_.by_grid;
       return g_.each_near(g_.at[a], within, [&](VertexId b) { return pair(b, checked, blame); });
     }
     // The points on a's side of class 0 in either tree (every point when a
@@ -285,7 +286,8 @@ class LocalCheck {
   std::vector<std::pair<PathMax, bool>> carriers_;  // by tag: a path's maximum, in M2
   std::vector<std::int64_t> wr_;
   Local max1_, max2_;
-  Preorder order_;                     // the changed trees
+  Preorder order_;  // the changed trees
+  CfLocalCounts counts_;
   std::vector<std::uint32_t> source_;  // per vertex: 1 + its rank among the sources, 0 if none
   std::vector<VertexId> sources_;
   std::int64_t top1_ = kCfEmptyPath, top2_ = kCfEmptyPath;
@@ -303,7 +305,7 @@ bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& g,
                         const std::vector<std::size_t>& fresh, double scale,
                         std::size_t max_sources, std::size_t& checked, CfLocalIndex& index,
                         std::uint32_t changed_tree, std::vector<std::size_t>* blame,
-                        bool* infeasible) {
+                        bool* infeasible, CfLocalCounts* counts) {
   const std::size_t k = fresh.size(), m = p.depots.size();
   if (forest.size() + m != p.size() || k == 0 || k > kMaxFresh) return false;
   // The trees to index again: those of the new edges' ends (and the one
@@ -323,6 +325,13 @@ bool cf_split_new_edges(const CfPoints& p, const CfLocalGeometry& g,
   if (!cf_index_trees(p, forest, w1, bits, scale, in_tree, all, index, trees)) return false;
   LocalCheck check(p, g, forest, w1, bits, scale, k, index, trees);
   if (!check.prepare(fresh, max_sources)) return false;
+  struct Report {  // the counts, however the check ends
+    const LocalCheck& check;
+    CfLocalCounts* out;
+    ~Report() {
+      if (out) *out = check.counts();
+    }
+  } report{check, counts};
   for (VertexId a : check.sources()) {
     if (!check.source(a, checked, blame)) return false;
   }

@@ -15,8 +15,14 @@ CfLocalGeometry::CfLocalGeometry(const CfPoints& p) {
   for (VertexId v = 0; v < nv; ++v)
     at[v] = p.at(v);
   // The grid, by a counting sort of the cells in row order (a row's cells
-  // are consecutive, so a box's row is one range).
-  if (nv == 0) return;
+  // are consecutive, so a box's row is one range); with no point, one
+  // empty cell.
+  if (nv == 0) {
+    cell_start.assign(2, 0);
+    row_lo.assign(1, std::numeric_limits<double>::infinity());
+    row_hi.assign(1, -std::numeric_limits<double>::infinity());
+    return;
+  }
   double xlo = at[0].x, xhi = at[0].x, ylo = at[0].y, yhi = at[0].y;
   for (VertexId v = 0; v < nv; ++v) {
     xlo = std::min(xlo, at[v].x), xhi = std::max(xhi, at[v].x);

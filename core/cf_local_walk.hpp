@@ -80,7 +80,7 @@ struct Local {
 // point that matters. Past a terminal a subtree is on M1's side alone.
 class Walker {
  public:
-  Walker(const Preorder& o, std::size_t m) : o_(o), m_(m) {}
+  Walker(const Preorder& o, std::size_t m, std::size_t& pruned) : o_(o), m_(m), pruned_(pruned) {}
   void walk(VertexId from, Point near, double scale2, double reach2, Local& m1, Local& m2) {
     near_ = near, scale2_ = scale2, reach2_ = reach2;
     ++m1.now, ++m2.now;
@@ -114,8 +114,12 @@ class Walker {
       const std::uint32_t q = o_.parent[i];
       const VertexId v = o_.vert[i];
       const bool in1 = m1.at(q), in2 = m2.at(q) && !terminal(v);
-      if ((!in1 && !in2) || o_.box[i].squared_distance(near_) * scale2_ >= reach2_) {
+      if (!in1 && !in2) {
         i = o_.end[i];
+        continue;
+      }
+      if (o_.box[i].squared_distance(near_) * scale2_ >= reach2_) {
+        i = o_.end[i], ++pruned_;
         continue;
       }
       if (in1) m1.step(i, q, o_.edge[i], o_.bit[i], o_.s1[i], v);
@@ -126,6 +130,7 @@ class Walker {
 
   const Preorder& o_;
   const std::size_t m_;
+  std::size_t& pruned_;
   Point near_{};
   double scale2_ = 1.0, reach2_ = 0.0;
 };

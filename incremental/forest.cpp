@@ -101,6 +101,12 @@ Length IncrementalForest::weight(VertexId a, VertexId b) const {
   return distance(slots_[a].p, slots_[b].p);
 }
 
+void IncrementalForest::next_stamp() {
+  if (++stamp_ != 0) return;
+  std::fill(mark_.begin(), mark_.end(), 0);  // wrapped: no old mark may look current
+  stamp_ = 1;
+}
+
 bool IncrementalForest::lighter(const Edge& a, const Edge& b) {
   const bool ra = a.u == kRoot;  // edges are made with u < v, and the root is 0
   const bool rb = b.u == kRoot;
@@ -151,7 +157,7 @@ void IncrementalForest::offer_edge(VertexId z, VertexId w) {
   const Edge e = edge(z, w);
   if (e.w == kInf) return;
   // The cycle: z's and w's paths up to where they meet.
-  ++stamp_;
+  next_stamp();
   for (VertexId x = z; x != kNoVertex; x = slots_[x].parent)
     mark_[x] = stamp_;
   VertexId meet = w;

@@ -140,6 +140,7 @@ class IncrementalForest {
   std::vector<VertexId> touched_;
   std::vector<std::uint32_t> mark_;
   std::uint32_t stamp_ = 0;
+  void next_stamp();                // a stamp no mark holds
   std::vector<std::size_t> piece_;  // per slot marked by label_pieces: its piece
 };
 

@@ -81,7 +81,7 @@ IncrementalForest::Pieces IncrementalForest::label_pieces(VertexId v,
   }
   // Labels of the finished pieces, per slot (marks say which slots have
   // one); unmarked vertices belong to the large piece.
-  ++stamp_;
+  next_stamp();
   if (piece_.size() < slots_.size()) piece_.resize(slots_.size());
   for (std::size_t i = 0; i < d; ++i) {
     if (i == pieces.large) continue;

@@ -140,14 +140,19 @@ std::vector<int> sides_of(const CfPoints& p, const std::vector<Edge>& forest, st
 
 TEST_CASE("cf local certificate: the same splits as every pair's system", "[cf][landing]") {
   int solved = 0, refused = 0;
-  for (unsigned seed = 1; seed <= 40; ++seed) {
+  CfLocalCounts all;  // summed over the checks
+  // Seeds 41-44: 600 points and one free edge, where the distance bound is
+  // tight from the first pairs on, so the grid and the pruned walks do
+  // most of the work.
+  for (unsigned seed = 1; seed <= 44; ++seed) {
     std::mt19937_64 rng(seed);
-    const std::size_t m = 1 + seed % 4, n = 30 + 20 * (seed % 9);
+    const bool large = seed > 40;
+    const std::size_t m = large ? 6 : 1 + seed % 4, n = large ? 600 : 30 + 20 * (seed % 9);
     const CfPoints p = random_points(rng, m, n, seed % 3 == 0);
     const ConstrainedForest best = constrained_forest(p);
     const double scale = best.scale;
     const CfLocalGeometry geometry(p);
-    for (int trial = 0; trial < 6; ++trial) {
+    for (int trial = 0; trial < (large ? 2 : 6); ++trial) {
       std::vector<Edge> forest = best.edges;
       std::vector<std::int64_t> w1 = best.w1;
       std::vector<std::size_t> fresh;
@@ -169,7 +174,7 @@ TEST_CASE("cf local certificate: the same splits as every pair's system", "[cf][
         fresh.push_back(cut);
       }
       // A few more edges free, their splits moved off the proven ones.
-      const std::size_t more = 1 + rng() % 4;
+      const std::size_t more = large ? 1 - fresh.size() : 1 + rng() % 4;
       for (std::size_t i = 0; i < more && fresh.size() < forest.size(); ++i) {
         const std::size_t e = rng() % forest.size();
         if (std::find(fresh.begin(), fresh.end(), e) != fresh.end()) continue;
@@ -182,13 +187,24 @@ TEST_CASE("cf local certificate: the same splits as every pair's system", "[cf][
       std::vector<std::int64_t> got = w1;
       std::size_t checked = 0;
       CfLocalIndex index;  // none kept: every tree indexed
-      const bool local = cf_split_new_edges(p, geometry, forest, got, fresh, scale, 1u << 20,
-                                            checked, index, CfLocalIndex::kNoTree);
+      std::vector<std::size_t> blame;
+      bool infeasible = false;
+      CfLocalCounts counts;
+      const bool local =
+          cf_split_new_edges(p, geometry, forest, got, fresh, scale, 1u << 20, checked, index,
+                             CfLocalIndex::kNoTree, &blame, &infeasible, &counts);
+      all.by_grid += counts.by_grid, all.pruned += counts.pruned;
       REQUIRE(local == feasible);
       if (!local) {
         ++refused;
+        // What it blames are old edges of the forest, none of them free.
+        for (std::size_t id : blame) {
+          REQUIRE(id < forest.size());
+          REQUIRE(std::find(fresh.begin(), fresh.end(), id) == fresh.end());
+        }
         continue;
       }
+      REQUIRE(!infeasible);
       ++solved;
       for (std::size_t i = 0; i < fresh.size(); ++i)
         REQUIRE(got[fresh[i]] == expected[i]);
@@ -204,14 +220,24 @@ TEST_CASE("cf local certificate: the same splits as every pair's system", "[cf][
   }
   CHECK(solved > 0);
   CHECK(refused > 0);
+  CHECK(all.by_grid > 0);  // both ways of finding the pairs, and pruned walks, were tested
+  CHECK(all.pruned > 0);
 }
 
 TEST_CASE("cf local geometry: the grid finds every point within reach", "[cf]") {
+  {
+    const CfLocalGeometry none{CfPoints{}};  // no point: one empty cell
+    int seen = 0;
+    none.each_near({0.0, 0.0}, 1e9, [&](VertexId) { return ++seen > 0; });
+    none.each_by_rings(
+        {0.0, 0.0}, [&](VertexId) { ++seen; }, [](double) { return false; });
+    REQUIRE(seen == 0);
+  }
   std::mt19937_64 rng(7);
   for (int layout = 0; layout < 5; ++layout) {
     CfPoints p;
-    p.depots.push_back({0.0, 0.0});
-    p.terminals.push_back({1.0, 1.0});
+    p.depots.push_back(layout == 3 ? Point{2.0, 2.0} : Point{0.0, 0.0});
+    p.terminals.push_back(layout == 3 ? Point{2.0, 2.0} : Point{1.0, 1.0});
     std::uniform_real_distribution<double> c(-1.0, 1.0);
     for (int i = 0; i < 300; ++i) {
       const double x = c(rng), y = c(rng);
@@ -227,7 +253,7 @@ TEST_CASE("cf local geometry: the grid finds every point within reach", "[cf]") 
           break;  // a line, far out
         case 3:
           p.destinations.push_back({2.0, 2.0});
-          break;  // one point
+          break;  // every point at one place
         default:
           p.destinations.push_back({1e7 + x, -1e7 + y});
           break;  // a tight cluster, far off
