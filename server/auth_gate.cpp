@@ -90,6 +90,14 @@ AuthGate::Outcome AuthGate::authenticate(const json& req) {
     return out;
   }
   const json* params = req.contains("params") ? &req.at("params") : nullptr;
+  if (tokens_ != nullptr && params && params->is_object()) {
+    for (const auto& [field, value] : params->items()) {
+      if (field != "token") {
+        reply(error(id, protocol::kInvalidParams, field, "unknown field"));
+        return out;  // not an attempt: nothing counted, nothing authenticated
+      }
+    }
+  }
   const json* token =
       params && params->is_object() && params->contains("token") ? &params->at("token") : nullptr;
   bool ok = tokens_ == nullptr;  // no token configured: anyone is welcome

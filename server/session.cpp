@@ -202,7 +202,9 @@ void Session::deliver(std::string line) {
   const std::size_t n = line.size() + 1;
   const std::size_t before = backlog_.fetch_add(n);
   const char* refused = nullptr;
-  if (before + n > ctx_.limits.max_backlog) {
+  // Over the backlog only with lines still unsent: a subscriber that keeps
+  // up gets a notification larger than the limit all the same.
+  if (before > 0 && before + n > ctx_.limits.max_backlog) {
     refused = "backlog";
   } else if (!ctx_.budget.try_acquire(n)) {
     // A subscriber that keeps up gets its notification even over the

@@ -39,7 +39,13 @@ class Builder {
     if (e.id == 406) {
       overflow_at = position;  // "number overflow"
     } else {
-      error = "not JSON at byte " + std::to_string(position) + ": " + printable(e.what(), 200);
+      // The parser's own text, cut before it quotes what it last read (the
+      // client's bytes).
+      std::string why = e.what();
+      if (const auto quoted = why.find("; last read:"); quoted != std::string::npos) {
+        why.resize(quoted);
+      }
+      error = "not JSON at byte " + std::to_string(position) + ": " + printable(why, 200);
     }
     return false;
   }

@@ -63,6 +63,15 @@ TEST_CASE("hardening: invalid UTF-8 and raw bytes get a parse error, never a cra
     for (char c : r["error"]["message"].get<std::string>())
       CHECK(static_cast<unsigned char>(c) < 0x80);
   }
+  // Nor the printable ones before the bad byte, nor a bad literal's.
+  for (const std::string& line :
+       {std::string("{\"jsonrpc\":\"2.0\",\"id\":1,\"method\":\"ECHOMARK\xff\"}"),
+        std::string("{\"jsonrpc\":\"2.0\",\"id\":ECHOMARK}"), std::string("[1,2,ECHOMARK"),
+        std::string("{\"ECHOMARK\":tru}")}) {
+    const json r = send(s, line);
+    CHECK(r["error"]["code"] == kParseError);
+    CHECK(r["error"]["message"].get<std::string>().find("ECHO") == std::string::npos);
+  }
   CHECK(state(s) == before);
 }
 

@@ -205,6 +205,19 @@ TEST_CASE("uavrouted: an answer larger than the backlog limit is delivered (find
     CHECK(a["id"] == i);
     CHECK(a["result"]["routes"][0]["sequence"].size() == 3000);
   }
+  // A subscriber that reads gets a notification larger than the backlog
+  // limit (the whole route of 3,000 stops).
+  {
+    RawConnection reader(server.address());
+    reader.send(R"({"jsonrpc":"2.0","id":1,"method":"mission.subscribe","params":{"mission":"m"}})"
+                "\n");
+    REQUIRE(reader.read_line(5s));
+    add_one(c, "m", 100);
+    const auto note = reader.read_line(20s);
+    REQUIRE(note);
+    CHECK(note->size() > 64 * 1024);
+    CHECK(json::parse(*note).contains("method"));
+  }
   // Notifications still count against the backlog: a subscriber that
   // stops reading is let go.
   RawConnection slow(server.address(), 4096);

@@ -103,6 +103,14 @@ TEST_CASE("auth gate: with a token", "[net][auth]") {
                   kToken + R"("}}])")
              .pass);
   CHECK(!g.authenticated());
+  // An unknown field is an error naming it, even beside the right token,
+  // and no failed attempt.
+  o = g.screen(R"({"jsonrpc":"2.0","id":4,"method":"session.auth","params":{"token":")" + kToken +
+               R"(","x":1}})");
+  CHECK(code(o) == -32602);
+  CHECK(json::parse(o.reply)["error"]["data"]["field"] == "x");
+  CHECK(!o.failed);
+  CHECK(!g.authenticated());
   o = g.screen(R"({"jsonrpc":"2.0","id":5,"method":"session.auth","params":{"token":"nope"}})");
   CHECK(code(o) == -32020);
   CHECK(o.failed);
