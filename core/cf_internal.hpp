@@ -72,18 +72,19 @@ struct CfLocalGeometry {
   std::vector<double> row_lo, row_hi;
   explicit CfLocalGeometry(const CfPoints& p);
   // The cells meeting the square of half-width r about c: columns
-  // [i0, i1], rows [j0, j1]. A point's cell is box(it, 0); the cell of
-  // every point in the square is in the box (each step is monotone).
-  struct Box {
+  // [i0, i1], rows [j0, j1]. A point's cell is (column(x), row(y)); the
+  // cell of every point in the square is in the range (each step is
+  // monotone).
+  struct Cells {
     std::size_t i0, i1, j0, j1;
   };
   std::size_t column(double x) const { return at_most((x - x0) / cell); }
   std::size_t row(double y) const { return at_most((y - y0) / cell); }
-  Box box(Point c, double r) const {
+  Cells box(Point c, double r) const {
     return {column(c.x - r), column(c.x + r), row(c.y - r), row(c.y + r)};
   }
-  // The points in box b (one step a row).
-  std::size_t count(const Box& b) const {
+  // The points in cells b (one step a row).
+  std::size_t count(const Cells& b) const {
     std::size_t n = 0;
     for (std::size_t j = b.j0; j <= b.j1; ++j)
       n += cell_start[j * side + b.i1 + 1] - cell_start[j * side + b.i0];
@@ -95,7 +96,7 @@ struct CfLocalGeometry {
   // returns false; false then.
   template <class F>
   bool each_near(Point c, double r, F&& f) const {
-    const Box b = box(c, r);
+    const Cells b = box(c, r);
     for (std::size_t j = b.j0; j <= b.j1; ++j) {
       const double dy = std::max(std::max(row_lo[j] - c.y, c.y - row_hi[j]), 0.0);
       if (!(dy <= r)) continue;  // beyond r, or an empty row

@@ -1,4 +1,4 @@
-// The local step's geometry (the points by x and on a grid) and the
+// The local step's geometry (the points on a uniform grid) and the
 // changed trees in preorder (docs/incremental.md, "The local certificate").
 #include <algorithm>
 #include <cmath>
